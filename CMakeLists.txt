@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(mrmesh VERSION 0.1.0 DESCRIPTION "Compressed multiresolution triangle meshes" LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MRMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(MRMESH_SHARED_MESHES "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH
+    "Folder of real test meshes (tests skip when it is absent)")
+
+add_compile_options(-Wall -Wextra)
+if(MRMESH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CTest must come before CGAL: CGAL's config otherwise defines its own testing hooks.
+include(CTest)
+
+find_package(zstd REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(draco REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(mesh)
+add_subdirectory(convert)
+
+add_subdirectory(cli)
+
+if(BUILD_TESTING)
+  find_package(doctest REQUIRED)
+  add_subdirectory(tests)
+endif()

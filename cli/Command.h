@@ -1,0 +1,18 @@
+// How the `mrmesh` subcommands plug into main.cpp: each file adds one subcommand whose
+// callback sets ctx.exitCode (0 success, 1 mesh cannot be processed, 2 usage/I/O/parse).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mrmesh::cli {
+
+struct Context {
+    bool quiet = false;
+    int exitCode = 0;
+};
+
+void addCheckCommand(CLI::App& app, Context& ctx);
+void addConvertCommand(CLI::App& app, Context& ctx);
+void addCompareCommand(CLI::App& app, Context& ctx);
+
+} // namespace mrmesh::cli

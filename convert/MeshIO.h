@@ -1,0 +1,39 @@
+// Reading and writing plain meshes, chosen by file extension (case-insensitive).
+//   read:  .obj .ply .off .stl .gltf .glb .drc
+//   write: .obj .ply (binary little-endian) .off
+// Errors: Error(Io) when the file cannot be read or written, Error(Parse) with the file
+// name and a line or byte offset when it is malformed, truncated or hostile.
+#pragma once
+
+#include "convert/ImportedMesh.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace mrmesh {
+
+enum class MeshFileFormat { Unknown, Obj, Ply, Off, Stl, Gltf, Glb, Drc };
+
+MeshFileFormat meshFormatFromPath(std::string_view path);
+bool canReadMeshFormat(MeshFileFormat format);
+bool canWriteMeshFormat(MeshFileFormat format);
+
+// The largest file any reader accepts; larger ones are refused before they are read.
+inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(4) << 30;
+
+ImportedMesh readMeshFile(const std::string& path);
+void writeMeshFile(const std::string& path, const TriangleMesh& mesh);
+
+// In-memory readers, the entry points of the fuzz targets and the robustness tests. `name`
+// is used in error messages only. `baseDir` is where a .gltf looks for external buffers.
+ImportedMesh readObj(std::span<const std::uint8_t> bytes, const std::string& name);
+ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& name);
+ImportedMesh readOff(std::span<const std::uint8_t> bytes, const std::string& name);
+ImportedMesh readStl(std::span<const std::uint8_t> bytes, const std::string& name);
+ImportedMesh readGltf(std::span<const std::uint8_t> bytes, const std::string& name, const std::string& baseDir);
+ImportedMesh readGlb(std::span<const std::uint8_t> bytes, const std::string& name, const std::string& baseDir);
+ImportedMesh readDrc(std::span<const std::uint8_t> bytes, const std::string& name);
+
+} // namespace mrmesh

@@ -1,0 +1,50 @@
+// The cleaning pass every importer's output goes through before topology or encoding.
+// Each step is counted in CleanReport. Order (each step sees the previous one's output):
+//   1. refuse NaN or infinite coordinates of referenced vertices (Error(Mesh))
+//   2. weld exactly coincident vertices (+0.0 and -0.0 are equal)
+//   3. weld vertices within `weldTolerance` (absolute length; 0 = off)
+//   4. drop degenerate faces (an index repeated after welding)
+//   5. drop zero-area faces (three distinct but exactly collinear points, exact predicate)
+//   6. drop duplicate faces (same three vertices in any order; the first one is kept)
+//   7. repair non-manifold edges (more than two faces): see Clean.cpp for the rule
+//   8. split non-manifold vertices (more than one fan of faces) into one vertex per fan
+//   9. orient each component consistently; closed components outward (positive volume)
+//  10. drop unreferenced vertices (vertex ids are compacted, order kept)
+// A mesh that cannot be made a manifold orientable surface is reported through
+// CleanReport::refusal (the cleaned mesh is still returned so that `check` can describe it).
+#pragma once
+
+#include "mesh/TriangleMesh.h"
+
+#include <cstdint>
+#include <string>
+
+namespace mrmesh {
+
+struct CleanOptions {
+    double weldTolerance = 0.0;     // absolute; 0 welds exact duplicates only
+    bool repairNonManifold = true;  // false: refuse non-manifold edges and vertices instead
+    bool orientOutward = true;      // flip closed components with negative signed volume
+};
+
+struct CleanReport {
+    std::uint64_t weldedExact = 0;          // vertices merged into an identical one
+    std::uint64_t weldedTolerance = 0;      // vertices merged within the tolerance
+    std::uint64_t unreferencedVertices = 0; // dropped
+    std::uint64_t degenerateFaces = 0;      // dropped: repeated index
+    std::uint64_t zeroAreaFaces = 0;        // dropped: collinear corners
+    std::uint64_t duplicateFaces = 0;       // dropped: same vertex set as an earlier face
+    std::uint64_t nonManifoldEdges = 0;     // edges with more than two faces, repaired
+    std::uint64_t detachedFaces = 0;        // faces cut loose from a non-manifold edge
+    std::uint64_t nonManifoldVertices = 0;  // vertices with several fans, split
+    std::uint64_t addedVertices = 0;        // copies made by the two repairs above
+    std::uint64_t flippedFaces = 0;         // faces reoriented to agree with their component
+    bool orientable = true;
+    std::string refusal; // empty when the result is a manifold orientable non-empty mesh
+};
+
+// Throws Error(Mesh) only for non-finite coordinates; every other problem is repaired or
+// reported in `report.refusal`.
+TriangleMesh cleanMesh(const TriangleMesh& input, const CleanOptions& options, CleanReport& report);
+
+} // namespace mrmesh

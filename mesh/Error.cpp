@@ -1,0 +1,21 @@
+#include "Error.h"
+
+namespace mrmesh {
+
+void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset, const std::string& what) {
+    throw Error(ErrorKind::Parse, file + ": byte " + std::to_string(byteOffset) + ": " + what);
+}
+
+void throwParseErrorAtLine(const std::string& file, std::uint64_t line, const std::string& what) {
+    throw Error(ErrorKind::Parse, file + ": line " + std::to_string(line) + ": " + what);
+}
+
+void throwParseError(const std::string& file, const std::string& what) {
+    throw Error(ErrorKind::Parse, file + ": " + what);
+}
+
+void throwIoError(const std::string& file, const std::string& what) { throw Error(ErrorKind::Io, file + ": " + what); }
+
+void throwMeshError(const std::string& what) { throw Error(ErrorKind::Mesh, what); }
+
+} // namespace mrmesh

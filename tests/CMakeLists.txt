@@ -1,0 +1,17 @@
+# One doctest executable; every TEST_CASE becomes its own ctest test. A test that prints
+# MRMESH_SKIPPED (tests/support/SharedMeshes.h) is reported as skipped, e.g. when the
+# shared meshes are absent.
+include(doctest)
+file(GLOB MRMESH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(mrmesh_tests ${MRMESH_TEST_SOURCES})
+target_include_directories(mrmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mrmesh_tests PRIVATE mrmesh_convert mrmesh_mesh doctest::doctest
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(mrmesh_tests PRIVATE
+  MRMESH_SHARED_MESHES_DIR="${MRMESH_SHARED_MESHES}"
+  MRMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRMESH_CLI_PATH="$<TARGET_FILE:mrmesh>")
+add_dependencies(mrmesh_tests mrmesh)
+doctest_discover_tests(mrmesh_tests
+  PROPERTIES SKIP_REGULAR_EXPRESSION "MRMESH_SKIPPED" TIMEOUT 600)
