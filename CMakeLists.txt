@@ -15,6 +15,10 @@ set(MRMESH_SHARED_MESHES "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder of real test meshes (tests skip when it is absent)")
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 at -O3 reports impossible overlaps in std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(MRMESH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
