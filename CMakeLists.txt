@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(mesh)
 add_subdirectory(convert)
+add_subdirectory(measure)
 
 add_subdirectory(cli)
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 
     cli::Context ctx;
     app.add_flag("-q,--quiet", ctx.quiet, "Print nothing but errors");
+    cli::addCompareCommand(app, ctx);
 
 
     try {
