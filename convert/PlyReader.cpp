@@ -1,0 +1,403 @@
+// Stanford PLY importer: ascii, binary_little_endian and binary_big_endian.
+//
+// Hand-written rather than CGAL's reader: CGAL allocates from header counts without checking
+// them against the file size, reports no byte offset or line, and fixes which list count and
+// index types it accepts. Here every element count is checked against the bytes left before
+// anything is allocated, any scalar or list type is read or skipped in any element, and errors
+// name the byte (binary) or line (ascii).
+#include "convert/ByteReader.h"
+#include "convert/FanTriangulation.h"
+#include "convert/MeshIO.h"
+#include "convert/TextScanner.h"
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace mrmesh {
+
+namespace {
+
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+std::optional<PlyType> plyTypeFromName(std::string_view s) {
+    if (s == "char" || s == "int8") return PlyType::Int8;
+    if (s == "uchar" || s == "uint8") return PlyType::UInt8;
+    if (s == "short" || s == "int16") return PlyType::Int16;
+    if (s == "ushort" || s == "uint16") return PlyType::UInt16;
+    if (s == "int" || s == "int32") return PlyType::Int32;
+    if (s == "uint" || s == "uint32") return PlyType::UInt32;
+    if (s == "float" || s == "float32") return PlyType::Float32;
+    if (s == "double" || s == "float64") return PlyType::Float64;
+    return std::nullopt;
+}
+
+std::size_t plyTypeSize(PlyType t) {
+    switch (t) {
+    case PlyType::Int8:
+    case PlyType::UInt8: return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16: return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32: return 4;
+    case PlyType::Float64: return 8;
+    }
+    return 1;
+}
+
+bool plyTypeIsInteger(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
+
+double loadDouble(PlyType t, const std::uint8_t* p, bool be) {
+    switch (t) {
+    case PlyType::Int8: return ByteReader::load<std::int8_t>(p, be);
+    case PlyType::UInt8: return ByteReader::load<std::uint8_t>(p, be);
+    case PlyType::Int16: return ByteReader::load<std::int16_t>(p, be);
+    case PlyType::UInt16: return ByteReader::load<std::uint16_t>(p, be);
+    case PlyType::Int32: return ByteReader::load<std::int32_t>(p, be);
+    case PlyType::UInt32: return ByteReader::load<std::uint32_t>(p, be);
+    case PlyType::Float32: return ByteReader::load<float>(p, be);
+    case PlyType::Float64: return ByteReader::load<double>(p, be);
+    }
+    return 0;
+}
+
+// Integer types only (the header parser refuses float counts and indices).
+std::int64_t loadInt(PlyType t, const std::uint8_t* p, bool be) {
+    switch (t) {
+    case PlyType::Int8: return ByteReader::load<std::int8_t>(p, be);
+    case PlyType::UInt8: return ByteReader::load<std::uint8_t>(p, be);
+    case PlyType::Int16: return ByteReader::load<std::int16_t>(p, be);
+    case PlyType::UInt16: return ByteReader::load<std::uint16_t>(p, be);
+    case PlyType::Int32: return ByteReader::load<std::int32_t>(p, be);
+    case PlyType::UInt32: return ByteReader::load<std::uint32_t>(p, be);
+    default: return 0;
+    }
+}
+
+// What the reader does with a property.
+enum class Role { Skip, X, Y, Z, FaceIndices };
+
+struct PlyProperty {
+    std::string name;
+    bool isList = false;
+    PlyType countType = PlyType::UInt8; // lists only
+    PlyType valueType = PlyType::Float32;
+    Role role = Role::Skip;
+};
+
+struct PlyElement {
+    std::string name;
+    std::uint64_t count = 0;
+    std::uint64_t headerLine = 0;
+    std::vector<PlyProperty> properties;
+
+    // The fewest bytes one record can take: a list may be empty but its count is always there.
+    std::uint64_t minBinaryRecordBytes() const {
+        std::uint64_t n = 0;
+        for (const PlyProperty& p : properties) n += plyTypeSize(p.isList ? p.countType : p.valueType);
+        return n;
+    }
+    // In ascii every property is at least one digit and one separator.
+    std::uint64_t minAsciiRecordBytes() const { return 2 * std::uint64_t(properties.size()); }
+    bool allScalar() const {
+        for (const PlyProperty& p : properties)
+            if (p.isList) return false;
+        return true;
+    }
+};
+
+enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
+
+struct PlyHeader {
+    PlyEncoding encoding = PlyEncoding::Ascii;
+    std::vector<PlyElement> elements;
+    std::size_t dataOffset = 0;
+    std::uint64_t dataLine = 0; // line of the first data record (ascii)
+    int vertexElement = -1, faceElement = -1;
+};
+
+std::vector<std::string_view> splitLine(std::string_view line) {
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+        std::size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+        if (i > start) words.push_back(line.substr(start, i - start));
+    }
+    return words;
+}
+
+PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& name) {
+    TextScanner in(bytes, name);
+    PlyHeader h;
+    if (in.restOfLine() != "ply") in.fail("not a PLY file (first line must be 'ply')");
+    bool haveFormat = false;
+    for (;;) {
+        if (in.atEnd()) in.fail("header has no end_header line");
+        std::uint64_t lineNo = in.line();
+        std::string_view line = in.restOfLine();
+        std::vector<std::string_view> w = splitLine(line);
+        auto fail = [&](const std::string& what) { throwParseErrorAtLine(name, lineNo, what); };
+        if (w.empty()) continue;
+        if (w[0] == "comment" || w[0] == "obj_info") continue;
+        if (w[0] == "end_header") break;
+        if (w[0] == "format") {
+            if (w.size() < 2) fail("format line needs an encoding");
+            if (w[1] == "ascii")
+                h.encoding = PlyEncoding::Ascii;
+            else if (w[1] == "binary_little_endian")
+                h.encoding = PlyEncoding::BinaryLittleEndian;
+            else if (w[1] == "binary_big_endian")
+                h.encoding = PlyEncoding::BinaryBigEndian;
+            else
+                fail("unknown PLY format '" + TextScanner::show(w[1]) + "'");
+            haveFormat = true;
+        } else if (w[0] == "element") {
+            if (w.size() != 3) fail("element line must be 'element NAME COUNT'");
+            PlyElement e;
+            e.name = std::string(w[1]);
+            e.count = TextScanner(bytes, name, 0, 0, lineNo).parseCount(w[2], "element count");
+            e.headerLine = lineNo;
+            if (e.name == "vertex" || e.name == "face") {
+                int& slot = e.name == "vertex" ? h.vertexElement : h.faceElement;
+                if (slot >= 0) fail("duplicate element '" + e.name + "'");
+                slot = int(h.elements.size());
+            }
+            h.elements.push_back(std::move(e));
+        } else if (w[0] == "property") {
+            if (h.elements.empty()) fail("property before any element");
+            PlyElement& e = h.elements.back();
+            PlyProperty p;
+            if (w.size() >= 2 && w[1] == "list") {
+                if (w.size() != 5) fail("list property must be 'property list COUNTTYPE VALUETYPE NAME'");
+                auto ct = plyTypeFromName(w[2]), vt = plyTypeFromName(w[3]);
+                if (!ct || !vt) fail("unknown property type in list property");
+                if (!plyTypeIsInteger(*ct)) fail("list count type must be an integer type");
+                p.isList = true;
+                p.countType = *ct;
+                p.valueType = *vt;
+                p.name = std::string(w[4]);
+            } else {
+                if (w.size() != 3) fail("property must be 'property TYPE NAME'");
+                auto vt = plyTypeFromName(w[1]);
+                if (!vt) fail("unknown property type '" + TextScanner::show(w[1]) + "'");
+                p.valueType = *vt;
+                p.name = std::string(w[2]);
+            }
+            if (e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z")) {
+                if (p.isList) fail("vertex property " + p.name + " must be a scalar");
+                p.role = p.name == "x" ? Role::X : (p.name == "y" ? Role::Y : Role::Z);
+            }
+            if (e.name == "face" && p.isList && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+                bool haveOne = false;
+                for (const PlyProperty& q : e.properties) haveOne = haveOne || q.role == Role::FaceIndices;
+                if (!haveOne) {
+                    if (!plyTypeIsInteger(p.valueType)) fail("face index type must be an integer type");
+                    p.role = Role::FaceIndices;
+                }
+            }
+            for (const PlyProperty& q : e.properties)
+                if (q.role != Role::Skip && q.role == p.role && p.role != Role::FaceIndices)
+                    fail("duplicate vertex property " + p.name);
+            e.properties.push_back(std::move(p));
+        } else {
+            fail("unknown header line '" + TextScanner::show(w[0]) + "'");
+        }
+    }
+    if (!haveFormat) in.fail("header has no format line");
+    h.dataOffset = in.offset();
+    h.dataLine = in.line();
+    return h;
+}
+
+struct ReadState {
+    ImportedMesh& out;
+    const PlyHeader& header;
+    std::vector<VertexId> corners;
+    std::uint64_t degenerateFaces = 0;
+};
+
+void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::string& name) {
+    bool ascii = h.encoding == PlyEncoding::Ascii;
+    std::uint64_t needed = 0;
+    for (const PlyElement& e : h.elements) {
+        std::uint64_t perRecord = ascii ? e.minAsciiRecordBytes() : e.minBinaryRecordBytes();
+        std::uint64_t bytes = 0;
+        if (__builtin_mul_overflow(e.count, perRecord, &bytes) || __builtin_add_overflow(needed, bytes, &needed) ||
+            needed > available + (ascii ? 1 : 0))
+            throwParseErrorAtLine(name, e.headerLine,
+                                  "element '" + e.name + "' count " + std::to_string(e.count) +
+                                      " needs more bytes than the file holds (" + std::to_string(available) +
+                                      " bytes of data)");
+    }
+}
+
+VertexId checkedIndex(std::int64_t index, std::uint64_t vertexCount, auto fail) {
+    if (index < 0 || std::uint64_t(index) >= vertexCount)
+        fail("face index " + std::to_string(index) + " out of range (" + std::to_string(vertexCount) + " vertices)");
+    return VertexId(index);
+}
+
+void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, ReadState& s) {
+    const PlyHeader& h = s.header;
+    bool be = h.encoding == PlyEncoding::BinaryBigEndian;
+    ByteReader in(bytes, name, h.dataOffset);
+    std::vector<Vec3>& positions = s.out.mesh.positions;
+    const std::uint64_t vertexCount = positions.size();
+    for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
+        const PlyElement& e = h.elements[ei];
+        bool isVertex = int(ei) == h.vertexElement, isFace = int(ei) == h.faceElement;
+        if (!isVertex && !isFace && e.allScalar()) {
+            // The count was checked against the file size, so this product cannot overflow.
+            in.skip(e.count * e.minBinaryRecordBytes(), ("element " + e.name).c_str());
+            continue;
+        }
+        if (e.properties.empty()) continue;
+        for (std::uint64_t r = 0; r < e.count; ++r) {
+            for (const PlyProperty& p : e.properties) {
+                if (!p.isList) {
+                    std::size_t size = plyTypeSize(p.valueType);
+                    in.require(size, "vertex record");
+                    if (p.role != Role::Skip) {
+                        double v = loadDouble(p.valueType, bytes.data() + in.offset(), be);
+                        positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                    }
+                    in.skip(size, "record");
+                    continue;
+                }
+                std::size_t listStart = in.offset();
+                in.require(plyTypeSize(p.countType), "list count");
+                std::int64_t n = loadInt(p.countType, bytes.data() + in.offset(), be);
+                if (n < 0) in.fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
+                in.skip(plyTypeSize(p.countType), "list count");
+                std::uint64_t valueSize = plyTypeSize(p.valueType);
+                if (std::uint64_t(n) > in.remaining() / valueSize)
+                    in.failAt(listStart, "list of " + std::to_string(n) + " values runs past the end of the file");
+                if (p.role != Role::FaceIndices) {
+                    in.skip(std::uint64_t(n) * valueSize, "list");
+                    continue;
+                }
+                s.corners.clear();
+                for (std::int64_t k = 0; k < n; ++k) {
+                    std::int64_t idx = loadInt(p.valueType, bytes.data() + in.offset(), be);
+                    s.corners.push_back(checkedIndex(idx, vertexCount, [&](const std::string& what) {
+                        in.fail(what + " in face " + std::to_string(r));
+                    }));
+                    in.skip(valueSize, "face index");
+                }
+                if (s.corners.size() < 3)
+                    ++s.degenerateFaces;
+                else
+                    appendFan(s.out.mesh.triangles, s.corners);
+            }
+        }
+    }
+    if (!in.atEnd()) s.out.notes.push_back(std::to_string(in.remaining()) + " trailing bytes after the data ignored");
+}
+
+void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, ReadState& s) {
+    const PlyHeader& h = s.header;
+    TextScanner in(bytes, name, 0, h.dataOffset, h.dataLine);
+    auto fail = [&](const std::string& what) { in.fail(what); };
+    auto token = [&](const char* what) { return in.requireToken(what); };
+    std::vector<Vec3>& positions = s.out.mesh.positions;
+    const std::uint64_t vertexCount = positions.size();
+    for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
+        const PlyElement& e = h.elements[ei];
+        if (e.properties.empty()) continue;
+        for (std::uint64_t r = 0; r < e.count; ++r) {
+            for (const PlyProperty& p : e.properties) {
+                if (!p.isList) {
+                    double v = in.parseDouble(token("property value"), "property value");
+                    if (p.role != Role::Skip) positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                    continue;
+                }
+                std::int64_t n = in.parseInt(token("list count"), "list count");
+                if (n < 0) fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
+                // Each value takes at least two characters, so a larger count cannot be real.
+                if (std::uint64_t(n) > in.remaining() / 2 + 1)
+                    fail("list of " + std::to_string(n) + " values runs past the end of the file");
+                if (p.role == Role::FaceIndices) s.corners.clear();
+                for (std::int64_t k = 0; k < n; ++k) {
+                    std::string_view t = token("list value");
+                    if (p.role == Role::FaceIndices)
+                        s.corners.push_back(checkedIndex(in.parseInt(t, "face index"), vertexCount, fail));
+                    else
+                        in.parseDouble(t, "list value");
+                }
+                if (p.role != Role::FaceIndices) continue;
+                if (s.corners.size() < 3)
+                    ++s.degenerateFaces;
+                else
+                    appendFan(s.out.mesh.triangles, s.corners);
+            }
+        }
+    }
+    if (!in.nextToken().empty()) s.out.notes.push_back("trailing text after the data ignored");
+}
+
+} // namespace
+
+ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& name) {
+    PlyHeader h = parseHeader(bytes, name);
+    ImportedMesh out;
+    out.format = h.encoding == PlyEncoding::Ascii
+                     ? "ply ascii"
+                     : (h.encoding == PlyEncoding::BinaryLittleEndian ? "ply binary_little_endian"
+                                                                      : "ply binary_big_endian");
+    if (h.vertexElement < 0) throwParseError(name, "no 'vertex' element in the header");
+    const PlyElement& vertex = h.elements[std::size_t(h.vertexElement)];
+    for (Role need : {Role::X, Role::Y, Role::Z}) {
+        bool found = false;
+        for (const PlyProperty& p : vertex.properties) found = found || p.role == need;
+        if (!found) throwParseErrorAtLine(name, vertex.headerLine, "vertex element lacks an x, y or z property");
+    }
+    if (vertex.count >= kInvalidId) throwParseErrorAtLine(name, vertex.headerLine, "too many vertices");
+    checkCountsFitFile(h, bytes.size() - h.dataOffset, name);
+
+    out.mesh.positions.resize(std::size_t(vertex.count));
+    out.verticesRead = vertex.count;
+    if (h.faceElement >= 0) {
+        const PlyElement& face = h.elements[std::size_t(h.faceElement)];
+        bool hasIndices = false;
+        for (const PlyProperty& p : face.properties) hasIndices = hasIndices || p.role == Role::FaceIndices;
+        if (!hasIndices)
+            throwParseErrorAtLine(name, face.headerLine, "face element has no vertex_indices list property");
+        out.facesRead = face.count;
+        out.mesh.triangles.reserve(std::size_t(face.count));
+    } else {
+        out.notes.push_back("no 'face' element: the file holds points only");
+    }
+
+    ReadState s{out, h, {}, 0};
+    if (h.encoding == PlyEncoding::Ascii)
+        readAscii(bytes, name, s);
+    else
+        readBinary(bytes, name, s);
+
+    std::vector<std::string> ignored;
+    for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
+        const PlyElement& e = h.elements[ei];
+        bool known = int(ei) == h.vertexElement || int(ei) == h.faceElement;
+        if (!known) {
+            ignored.push_back("element " + e.name);
+            continue;
+        }
+        for (const PlyProperty& p : e.properties)
+            if (p.role == Role::Skip) ignored.push_back(e.name + "." + p.name);
+    }
+    if (!ignored.empty()) {
+        std::string note = "ignored:";
+        for (const std::string& i : ignored) note += " " + i;
+        out.notes.push_back(note);
+    }
+    if (s.degenerateFaces > 0)
+        out.notes.push_back(std::to_string(s.degenerateFaces) + " faces with fewer than 3 corners ignored");
+    if (out.mesh.triangles.size() + s.degenerateFaces != out.facesRead)
+        out.notes.push_back("polygons triangulated as fans");
+    return out;
+}
+
+} // namespace mrmesh
