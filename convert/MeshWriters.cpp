@@ -11,23 +11,23 @@ namespace mrmesh {
 
 namespace {
 
-void append(std::vector<std::uint8_t>& out, std::string_view s) { out.insert(out.end(), s.begin(), s.end()); }
+void append(std::string& out, std::string_view s) { out += s; }
 
-void appendNumber(std::vector<std::uint8_t>& out, double v) {
+void appendNumber(std::string& out, double v) {
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
     (void)ec; // 32 characters always hold a shortest-form double
-    out.insert(out.end(), buf, end);
+    out.append(buf, end);
 }
 
-void appendNumber(std::vector<std::uint8_t>& out, std::uint64_t v) {
+void appendNumber(std::string& out, std::uint64_t v) {
     char buf[24];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
     (void)ec;
-    out.insert(out.end(), buf, end);
+    out.append(buf, end);
 }
 
-void appendPositionLine(std::vector<std::uint8_t>& out, const Vec3& p) {
+void appendPositionLine(std::string& out, const Vec3& p) {
     for (int k = 0; k < 3; ++k) {
         out.push_back(' ');
         appendNumber(out, p[k]);
@@ -35,19 +35,22 @@ void appendPositionLine(std::vector<std::uint8_t>& out, const Vec3& p) {
     out.push_back('\n');
 }
 
-template <class T> void appendLittleEndian(std::vector<std::uint8_t>& out, T value) {
+template <class T> void appendLittleEndian(std::string& out, T value) {
     std::uint8_t buf[sizeof(T)];
     std::memcpy(buf, &value, sizeof(T));
     if (ByteReader::hostIsBigEndian())
         for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buf[i], buf[sizeof(T) - 1 - i]);
-    out.insert(out.end(), buf, buf + sizeof(T));
+    out.append(reinterpret_cast<const char*>(buf), sizeof(T));
 }
+
+// Built in a std::string: GCC 12 gives false -Wstringop-overflow warnings on appending to an
+// empty std::vector<uint8_t>.
+std::vector<std::uint8_t> toBytes(const std::string& s) { return std::vector<std::uint8_t>(s.begin(), s.end()); }
 
 } // namespace
 
-// Reserving up front also avoids GCC 12's false -Wstringop-overflow on inserting into an empty vector.
 std::vector<std::uint8_t> encodeObj(const TriangleMesh& mesh) {
-    std::vector<std::uint8_t> out;
+    std::string out;
     out.reserve(64 + 40 * mesh.positions.size() + 24 * mesh.triangles.size());
     append(out, "# mrmesh\n");
     for (const Vec3& p : mesh.positions) {
@@ -62,11 +65,11 @@ std::vector<std::uint8_t> encodeObj(const TriangleMesh& mesh) {
         }
         out.push_back('\n');
     }
-    return out;
+    return toBytes(out);
 }
 
 std::vector<std::uint8_t> encodePly(const TriangleMesh& mesh) {
-    std::vector<std::uint8_t> out;
+    std::string out;
     out.reserve(256 + 24 * mesh.positions.size() + 13 * mesh.triangles.size());
     append(out, "ply\nformat binary_little_endian 1.0\ncomment mrmesh\nelement vertex ");
     appendNumber(out, std::uint64_t(mesh.positions.size()));
@@ -76,14 +79,14 @@ std::vector<std::uint8_t> encodePly(const TriangleMesh& mesh) {
     for (const Vec3& p : mesh.positions)
         for (int k = 0; k < 3; ++k) appendLittleEndian(out, p[k]);
     for (const Triangle& t : mesh.triangles) {
-        out.push_back(3);
+        out.push_back(char(3));
         for (VertexId v : t) appendLittleEndian(out, std::uint32_t(v));
     }
-    return out;
+    return toBytes(out);
 }
 
 std::vector<std::uint8_t> encodeOff(const TriangleMesh& mesh) {
-    std::vector<std::uint8_t> out;
+    std::string out;
     out.reserve(64 + 40 * mesh.positions.size() + 24 * mesh.triangles.size());
     append(out, "OFF\n");
     appendNumber(out, std::uint64_t(mesh.positions.size()));
@@ -99,7 +102,7 @@ std::vector<std::uint8_t> encodeOff(const TriangleMesh& mesh) {
         }
         out.push_back('\n');
     }
-    return out;
+    return toBytes(out);
 }
 
 } // namespace mrmesh
