@@ -60,6 +60,7 @@ struct FaceStats {
 
 void readAsciiBody(TextScanner& in, ImportedMesh& out) {
     std::uint64_t nv = in.parseCount(in.requireToken("vertex count"), "vertex count");
+    std::uint64_t countsLine = in.line();
     std::uint64_t nf = in.parseCount(in.requireToken("face count"), "face count");
     std::string_view ne = in.tokenOnLine(); // the edge count is optional and unused
     if (!ne.empty()) in.parseCount(ne, "edge count");
@@ -68,7 +69,7 @@ void readAsciiBody(TextScanner& in, ImportedMesh& out) {
     std::uint64_t need = 0;
     if (nv >= kInvalidId || __builtin_mul_overflow(nv, 6, &need) || nf > (std::uint64_t(1) << 62) ||
         need + 2 * nf > in.remaining() + 1)
-        in.fail("vertex count " + std::to_string(nv) + " and face count " + std::to_string(nf) +
+        throwParseErrorAtLine(in.name(), countsLine, "vertex count " + std::to_string(nv) + " and face count " + std::to_string(nf) +
                 " need more bytes than the file holds");
     out.verticesRead = nv;
     out.facesRead = nf;

@@ -33,7 +33,7 @@ struct BinaryBuilder {
     explicit BinaryBuilder(bool bigEndian_ = false) : bigEndian(bigEndian_) {}
 
     BinaryBuilder& text(const std::string& s) {
-        bytes.insert(bytes.end(), s.begin(), s.end());
+        for (char c : s) bytes.push_back(std::uint8_t(c));
         return *this;
     }
     template <class T> BinaryBuilder& put(T value) {
@@ -45,7 +45,7 @@ struct BinaryBuilder {
         bool hostBig = first == 0;
         if (hostBig != bigEndian)
             for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buf[i], buf[sizeof(T) - 1 - i]);
-        bytes.insert(bytes.end(), buf, buf + sizeof(T));
+        for (std::uint8_t c : buf) bytes.push_back(c);
         return *this;
     }
 };
