@@ -14,7 +14,7 @@
 namespace mrmesh {
 
 class ByteReader {
-public:
+  public:
     ByteReader(std::span<const std::uint8_t> bytes, const std::string& name, std::size_t offset = 0)
         : bytes_(bytes), name_(name), pos_(offset) {}
 
@@ -66,7 +66,7 @@ public:
         return first == 0;
     }
 
-private:
+  private:
     std::span<const std::uint8_t> bytes_;
     std::string name_;
     std::size_t pos_;

@@ -36,7 +36,8 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path) {
         std::size_t n = std::fread(chunk, 1, sizeof chunk, f.get());
         if (n > 0) {
             if (bytes.size() + n > kMaxMeshFileBytes)
-                throwIoError(path, "file is larger than the limit of " + std::to_string(kMaxMeshFileBytes) + " bytes");
+                throwIoError(path, "file is larger than the limit of " + std::to_string(kMaxMeshFileBytes) +
+                                       " bytes");
             bytes.insert(bytes.end(), chunk, chunk + n);
         }
         if (n < sizeof chunk) {
@@ -52,19 +53,28 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path) {
 ImportedMesh readMeshFile(const std::string& path) {
     MeshFileFormat format = meshFormatFromPath(path);
     if (!canReadMeshFormat(format))
-        throw Error(ErrorKind::Usage, path + ": unknown mesh file extension (expected .obj .ply .off .stl .gltf .glb .drc)");
+        throw Error(ErrorKind::Usage,
+                    path + ": unknown mesh file extension (expected .obj .ply .off .stl .gltf .glb .drc)");
     std::vector<std::uint8_t> bytes = readWholeFile(path);
     std::span<const std::uint8_t> data(bytes);
     std::string baseDir = std::filesystem::path(path).parent_path().string();
     switch (format) {
-    case MeshFileFormat::Obj: return readObj(data, path);
-    case MeshFileFormat::Ply: return readPly(data, path);
-    case MeshFileFormat::Off: return readOff(data, path);
-    case MeshFileFormat::Stl: return readStl(data, path);
-    case MeshFileFormat::Gltf: return readGltf(data, path, baseDir);
-    case MeshFileFormat::Glb: return readGlb(data, path, baseDir);
-    case MeshFileFormat::Drc: return readDrc(data, path);
-    case MeshFileFormat::Unknown: break;
+    case MeshFileFormat::Obj:
+        return readObj(data, path);
+    case MeshFileFormat::Ply:
+        return readPly(data, path);
+    case MeshFileFormat::Off:
+        return readOff(data, path);
+    case MeshFileFormat::Stl:
+        return readStl(data, path);
+    case MeshFileFormat::Gltf:
+        return readGltf(data, path, baseDir);
+    case MeshFileFormat::Glb:
+        return readGlb(data, path, baseDir);
+    case MeshFileFormat::Drc:
+        return readDrc(data, path);
+    case MeshFileFormat::Unknown:
+        break;
     }
     throw Error(ErrorKind::Usage, path + ": unknown mesh file extension");
 }
@@ -73,10 +83,17 @@ void writeMeshFile(const std::string& path, const TriangleMesh& mesh) {
     MeshFileFormat format = meshFormatFromPath(path);
     std::vector<std::uint8_t> bytes;
     switch (format) {
-    case MeshFileFormat::Obj: bytes = encodeObj(mesh); break;
-    case MeshFileFormat::Ply: bytes = encodePly(mesh); break;
-    case MeshFileFormat::Off: bytes = encodeOff(mesh); break;
-    default: throw Error(ErrorKind::Usage, path + ": cannot write this format (expected .obj .ply .off)");
+    case MeshFileFormat::Obj:
+        bytes = encodeObj(mesh);
+        break;
+    case MeshFileFormat::Ply:
+        bytes = encodePly(mesh);
+        break;
+    case MeshFileFormat::Off:
+        bytes = encodeOff(mesh);
+        break;
+    default:
+        throw Error(ErrorKind::Usage, path + ": cannot write this format (expected .obj .ply .off)");
     }
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) throwIoError(path, std::string("cannot create: ") + std::strerror(errno));

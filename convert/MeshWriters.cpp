@@ -11,7 +11,9 @@ namespace mrmesh {
 
 namespace {
 
-void append(std::string& out, std::string_view s) { out += s; }
+void append(std::string& out, std::string_view s) {
+    out += s;
+}
 
 void appendNumber(std::string& out, double v) {
     char buf[32];
@@ -45,7 +47,9 @@ template <class T> void appendLittleEndian(std::string& out, T value) {
 
 // Built in a std::string: GCC 12 gives false -Wstringop-overflow warnings on appending to an
 // empty std::vector<uint8_t>.
-std::vector<std::uint8_t> toBytes(const std::string& s) { return std::vector<std::uint8_t>(s.begin(), s.end()); }
+std::vector<std::uint8_t> toBytes(const std::string& s) {
+    return std::vector<std::uint8_t>(s.begin(), s.end());
+}
 
 } // namespace
 

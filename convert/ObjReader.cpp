@@ -66,12 +66,14 @@ ImportedMesh readObj(std::span<const std::uint8_t> bytes, const std::string& nam
                     // Relative: -1 is the latest vertex defined so far.
                     resolved = std::int64_t(positions.size()) + index;
                     if (resolved < 0)
-                        in.fail("relative face index " + std::to_string(index) + " points before the first vertex (" +
-                                std::to_string(positions.size()) + " defined so far)");
+                        in.fail("relative face index " + std::to_string(index) +
+                                " points before the first vertex (" + std::to_string(positions.size()) +
+                                " defined so far)");
                 } else {
                     in.fail("face index 0 (OBJ indices start at 1)");
                 }
-                if (resolved >= std::int64_t(kInvalidId)) in.fail("face index " + std::to_string(index) + " too large");
+                if (resolved >= std::int64_t(kInvalidId))
+                    in.fail("face index " + std::to_string(index) + " too large");
                 corners.push_back(VertexId(resolved));
             }
             ++out.facesRead;

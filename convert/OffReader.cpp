@@ -8,7 +8,9 @@
 //    indices, int32 colour count and that many float32s;
 //  - pmp-library's (e.g. amo.off): the same records in little-endian, without the colour count.
 // The byte order is the one whose counts fit the file; the face layout is the one that
-// consumes the file exactly.
+// consumes the file exactly. In ascii OFF each vertex is expected on its own line: what
+// follows x y z on the line (normal, colour, texture coordinates) is skipped, whichever of
+// the many variants wrote it; likewise a face colour after the indices.
 #include "convert/ByteReader.h"
 #include "convert/FanTriangulation.h"
 #include "convert/MeshIO.h"
@@ -24,7 +26,9 @@ namespace {
 
 struct OffKeyword {
     bool texcoords = false, colours = false, normals = false, fourD = false, dimension = false;
-    std::size_t extraVertexFloats() const { return (texcoords ? 2 : 0) + (colours ? 4 : 0) + (normals ? 3 : 0); }
+    std::size_t extraVertexFloats() const {
+        return (texcoords ? 2 : 0) + (colours ? 4 : 0) + (normals ? 3 : 0);
+    }
 };
 
 // [ST][C][N][4][n]OFF
@@ -53,7 +57,8 @@ struct FaceStats {
         appendFan(out.mesh.triangles, corners);
     }
     void addNotes(ImportedMesh& out) const {
-        if (degenerate > 0) out.notes.push_back(std::to_string(degenerate) + " faces with fewer than 3 corners ignored");
+        if (degenerate > 0)
+            out.notes.push_back(std::to_string(degenerate) + " faces with fewer than 3 corners ignored");
         if (polygons > 0) out.notes.push_back(std::to_string(polygons) + " polygons triangulated as fans");
     }
 };
@@ -69,8 +74,9 @@ void readAsciiBody(TextScanner& in, ImportedMesh& out) {
     std::uint64_t need = 0;
     if (nv >= kInvalidId || __builtin_mul_overflow(nv, 6, &need) || nf > (std::uint64_t(1) << 62) ||
         need + 2 * nf > in.remaining() + 1)
-        throwParseErrorAtLine(in.name(), countsLine, "vertex count " + std::to_string(nv) + " and face count " + std::to_string(nf) +
-                " need more bytes than the file holds");
+        throwParseErrorAtLine(in.name(), countsLine,
+                              "vertex count " + std::to_string(nv) + " and face count " + std::to_string(nf) +
+                                  " need more bytes than the file holds");
     out.verticesRead = nv;
     out.facesRead = nf;
     out.mesh.positions.resize(std::size_t(nv));
@@ -92,7 +98,8 @@ void readAsciiBody(TextScanner& in, ImportedMesh& out) {
         for (std::int64_t k = 0; k < n; ++k) {
             std::int64_t idx = in.parseInt(in.requireToken("face index"), "face index");
             if (idx < 0 || std::uint64_t(idx) >= nv)
-                in.fail("face index " + std::to_string(idx) + " out of range (" + std::to_string(nv) + " vertices)");
+                in.fail("face index " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
+                        " vertices)");
             corners.push_back(VertexId(idx));
         }
         // A face colour may follow the indices on the same line.
@@ -110,7 +117,8 @@ struct BinaryLayout {
 // Reads the binary body in one layout; returns the number of trailing bytes. `facesDone`
 // tells how far a failing layout got.
 std::uint64_t readBinaryBody(std::span<const std::uint8_t> bytes, const std::string& name, std::size_t offset,
-                             const OffKeyword& kw, BinaryLayout layout, ImportedMesh& out, std::uint64_t& facesDone) {
+                             const OffKeyword& kw, BinaryLayout layout, ImportedMesh& out,
+                             std::uint64_t& facesDone) {
     const bool be = layout.bigEndian;
     ByteReader in(bytes, name, offset);
     std::int32_t nv = in.read<std::int32_t>(be, "vertex count");
@@ -137,7 +145,8 @@ std::uint64_t readBinaryBody(std::span<const std::uint8_t> bytes, const std::str
         std::size_t faceStart = in.offset();
         std::int32_t n = in.read<std::int32_t>(be, "face");
         if (n < 0 || std::uint64_t(n) > in.remaining() / 4)
-            in.failAt(faceStart, "face " + std::to_string(facesDone) + " has a bad corner count " + std::to_string(n));
+            in.failAt(faceStart,
+                      "face " + std::to_string(facesDone) + " has a bad corner count " + std::to_string(n));
         corners.clear();
         for (std::int32_t k = 0; k < n; ++k) {
             std::int32_t idx = in.read<std::int32_t>(be, "face index");
@@ -166,7 +175,8 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, st
     auto fits = [&](bool be) {
         std::int64_t nv = ByteReader::load<std::int32_t>(bytes.data() + offset, be);
         std::int64_t nf = ByteReader::load<std::int32_t>(bytes.data() + offset + 4, be);
-        return nv >= 0 && nf >= 0 && std::uint64_t(nv) * 12 + std::uint64_t(nf) * 4 <= header.remaining() - 12;
+        return nv >= 0 && nf >= 0 &&
+               std::uint64_t(nv) * 12 + std::uint64_t(nf) * 4 <= header.remaining() - 12;
     };
     // Geomview's specification says big-endian; fall back to little-endian writers.
     bool be = fits(true) || !fits(false);
@@ -187,7 +197,8 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, st
     std::uint64_t secondProgress = 0;
     try {
         ImportedMesh without = out;
-        std::uint64_t trailing = readBinaryBody(bytes, name, offset, kw, {be, false}, without, secondProgress);
+        std::uint64_t trailing =
+            readBinaryBody(bytes, name, offset, kw, {be, false}, without, secondProgress);
         if (trailing == 0 || firstError) {
             out = std::move(without);
             out.notes.push_back("binary OFF without per-face colour counts (pmp-library layout)");
@@ -213,7 +224,8 @@ ImportedMesh readOff(std::span<const std::uint8_t> bytes, const std::string& nam
     if (kw->fourD) in.fail("4D OFF files are not supported");
     if (kw->dimension) {
         std::uint64_t dim = in.parseCount(in.requireToken("dimension"), "dimension");
-        if (dim != 3) in.fail("only 3-dimensional OFF files are supported (dimension " + std::to_string(dim) + ")");
+        if (dim != 3)
+            in.fail("only 3-dimensional OFF files are supported (dimension " + std::to_string(dim) + ")");
     }
     std::string_view next = in.tokenOnLine();
     if (next == "BINARY") {
@@ -226,7 +238,8 @@ ImportedMesh readOff(std::span<const std::uint8_t> bytes, const std::string& nam
         TextScanner body(bytes, name, '#', in.offset() - next.size(), in.line());
         readAsciiBody(body, out);
     }
-    if (kw->extraVertexFloats() > 0) out.notes.push_back("per-vertex normals, colours or texture coordinates ignored");
+    if (kw->extraVertexFloats() > 0)
+        out.notes.push_back("per-vertex normals, colours or texture coordinates ignored");
     return out;
 }
 

@@ -35,29 +35,43 @@ std::optional<PlyType> plyTypeFromName(std::string_view s) {
 std::size_t plyTypeSize(PlyType t) {
     switch (t) {
     case PlyType::Int8:
-    case PlyType::UInt8: return 1;
+    case PlyType::UInt8:
+        return 1;
     case PlyType::Int16:
-    case PlyType::UInt16: return 2;
+    case PlyType::UInt16:
+        return 2;
     case PlyType::Int32:
     case PlyType::UInt32:
-    case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
+    case PlyType::Float32:
+        return 4;
+    case PlyType::Float64:
+        return 8;
     }
     return 1;
 }
 
-bool plyTypeIsInteger(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
+bool plyTypeIsInteger(PlyType t) {
+    return t != PlyType::Float32 && t != PlyType::Float64;
+}
 
 double loadDouble(PlyType t, const std::uint8_t* p, bool be) {
     switch (t) {
-    case PlyType::Int8: return ByteReader::load<std::int8_t>(p, be);
-    case PlyType::UInt8: return ByteReader::load<std::uint8_t>(p, be);
-    case PlyType::Int16: return ByteReader::load<std::int16_t>(p, be);
-    case PlyType::UInt16: return ByteReader::load<std::uint16_t>(p, be);
-    case PlyType::Int32: return ByteReader::load<std::int32_t>(p, be);
-    case PlyType::UInt32: return ByteReader::load<std::uint32_t>(p, be);
-    case PlyType::Float32: return ByteReader::load<float>(p, be);
-    case PlyType::Float64: return ByteReader::load<double>(p, be);
+    case PlyType::Int8:
+        return ByteReader::load<std::int8_t>(p, be);
+    case PlyType::UInt8:
+        return ByteReader::load<std::uint8_t>(p, be);
+    case PlyType::Int16:
+        return ByteReader::load<std::int16_t>(p, be);
+    case PlyType::UInt16:
+        return ByteReader::load<std::uint16_t>(p, be);
+    case PlyType::Int32:
+        return ByteReader::load<std::int32_t>(p, be);
+    case PlyType::UInt32:
+        return ByteReader::load<std::uint32_t>(p, be);
+    case PlyType::Float32:
+        return ByteReader::load<float>(p, be);
+    case PlyType::Float64:
+        return ByteReader::load<double>(p, be);
     }
     return 0;
 }
@@ -65,13 +79,20 @@ double loadDouble(PlyType t, const std::uint8_t* p, bool be) {
 // Integer types only (the header parser refuses float counts and indices).
 std::int64_t loadInt(PlyType t, const std::uint8_t* p, bool be) {
     switch (t) {
-    case PlyType::Int8: return ByteReader::load<std::int8_t>(p, be);
-    case PlyType::UInt8: return ByteReader::load<std::uint8_t>(p, be);
-    case PlyType::Int16: return ByteReader::load<std::int16_t>(p, be);
-    case PlyType::UInt16: return ByteReader::load<std::uint16_t>(p, be);
-    case PlyType::Int32: return ByteReader::load<std::int32_t>(p, be);
-    case PlyType::UInt32: return ByteReader::load<std::uint32_t>(p, be);
-    default: return 0;
+    case PlyType::Int8:
+        return ByteReader::load<std::int8_t>(p, be);
+    case PlyType::UInt8:
+        return ByteReader::load<std::uint8_t>(p, be);
+    case PlyType::Int16:
+        return ByteReader::load<std::int16_t>(p, be);
+    case PlyType::UInt16:
+        return ByteReader::load<std::uint16_t>(p, be);
+    case PlyType::Int32:
+        return ByteReader::load<std::int32_t>(p, be);
+    case PlyType::UInt32:
+        return ByteReader::load<std::uint32_t>(p, be);
+    default:
+        return 0;
     }
 }
 
@@ -225,8 +246,8 @@ void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::
     for (const PlyElement& e : h.elements) {
         std::uint64_t perRecord = ascii ? e.minAsciiRecordBytes() : e.minBinaryRecordBytes();
         std::uint64_t bytes = 0;
-        if (__builtin_mul_overflow(e.count, perRecord, &bytes) || __builtin_add_overflow(needed, bytes, &needed) ||
-            needed > available + (ascii ? 1 : 0))
+        if (__builtin_mul_overflow(e.count, perRecord, &bytes) ||
+            __builtin_add_overflow(needed, bytes, &needed) || needed > available + (ascii ? 1 : 0))
             throwParseErrorAtLine(name, e.headerLine,
                                   "element '" + e.name + "' count " + std::to_string(e.count) +
                                       " needs more bytes than the file holds (" + std::to_string(available) +
@@ -236,7 +257,8 @@ void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::
 
 VertexId checkedIndex(std::int64_t index, std::uint64_t vertexCount, auto fail) {
     if (index < 0 || std::uint64_t(index) >= vertexCount)
-        fail("face index " + std::to_string(index) + " out of range (" + std::to_string(vertexCount) + " vertices)");
+        fail("face index " + std::to_string(index) + " out of range (" + std::to_string(vertexCount) +
+             " vertices)");
     return VertexId(index);
 }
 
@@ -270,11 +292,13 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
                 std::size_t listStart = in.offset();
                 in.require(plyTypeSize(p.countType), "list count");
                 std::int64_t n = loadInt(p.countType, bytes.data() + in.offset(), be);
-                if (n < 0) in.fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
+                if (n < 0)
+                    in.fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
                 in.skip(plyTypeSize(p.countType), "list count");
                 std::uint64_t valueSize = plyTypeSize(p.valueType);
                 if (std::uint64_t(n) > in.remaining() / valueSize)
-                    in.failAt(listStart, "list of " + std::to_string(n) + " values runs past the end of the file");
+                    in.failAt(listStart,
+                              "list of " + std::to_string(n) + " values runs past the end of the file");
                 if (p.role != Role::FaceIndices) {
                     in.skip(std::uint64_t(n) * valueSize, "list");
                     continue;
@@ -294,7 +318,8 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
             }
         }
     }
-    if (!in.atEnd()) s.out.notes.push_back(std::to_string(in.remaining()) + " trailing bytes after the data ignored");
+    if (!in.atEnd())
+        s.out.notes.push_back(std::to_string(in.remaining()) + " trailing bytes after the data ignored");
 }
 
 void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, ReadState& s) {
@@ -311,7 +336,8 @@ void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, Rea
             for (const PlyProperty& p : e.properties) {
                 if (!p.isList) {
                     double v = in.parseDouble(token("property value"), "property value");
-                    if (p.role != Role::Skip) positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                    if (p.role != Role::Skip)
+                        positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
                     continue;
                 }
                 std::int64_t n = in.parseInt(token("list count"), "list count");
@@ -352,7 +378,8 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
     for (Role need : {Role::X, Role::Y, Role::Z}) {
         bool found = false;
         for (const PlyProperty& p : vertex.properties) found = found || p.role == need;
-        if (!found) throwParseErrorAtLine(name, vertex.headerLine, "vertex element lacks an x, y or z property");
+        if (!found)
+            throwParseErrorAtLine(name, vertex.headerLine, "vertex element lacks an x, y or z property");
     }
     if (vertex.count >= kInvalidId) throwParseErrorAtLine(name, vertex.headerLine, "too many vertices");
     checkCountsFitFile(h, bytes.size() - h.dataOffset, name);

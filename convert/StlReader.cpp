@@ -4,7 +4,7 @@
 // Hand-written: the format is trivial, and telling binary from ascii needs care that general
 // libraries skip, since many binary files begin their 80-byte header with "solid". A file is
 // binary when its size is exactly 84 + 50 * (facet count at byte 80); otherwise it is ascii if
-// it begins with "solid", and a truncated or padded binary file if not.
+// it begins with "solid" and holds only text, and a truncated or padded binary file if not.
 #include "convert/ByteReader.h"
 #include "convert/MeshIO.h"
 #include "convert/TextScanner.h"
@@ -26,16 +26,19 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
            });
 }
 
-ImportedMesh readBinaryStl(std::span<const std::uint8_t> bytes, const std::string& name, std::uint64_t facets) {
+ImportedMesh readBinaryStl(std::span<const std::uint8_t> bytes, const std::string& name,
+                           std::uint64_t facets) {
     ImportedMesh out;
     out.format = "stl binary";
     std::uint64_t expected = kBinaryHeaderBytes + kBinaryFacetBytes * facets;
     if (bytes.size() < expected)
         throwParseErrorAtByte(name, bytes.size(),
                               "truncated binary STL: " + std::to_string(facets) + " facets need " +
-                                  std::to_string(expected) + " bytes, the file has " + std::to_string(bytes.size()));
+                                  std::to_string(expected) + " bytes, the file has " +
+                                  std::to_string(bytes.size()));
     if (bytes.size() > expected)
-        out.notes.push_back(std::to_string(bytes.size() - expected) + " trailing bytes after the facets ignored");
+        out.notes.push_back(std::to_string(bytes.size() - expected) +
+                            " trailing bytes after the facets ignored");
     out.facesRead = facets;
     out.verticesRead = 3 * facets;
     out.mesh.positions.reserve(std::size_t(3 * facets));
@@ -76,9 +79,11 @@ ImportedMesh readAsciiStl(std::span<const std::uint8_t> bytes, const std::string
                 in.skipLine();
                 break;
             }
-            if (!equalsIgnoreCase(w, "facet")) in.fail("expected 'facet' or 'endsolid', found '" + TextScanner::show(w) + "'");
+            if (!equalsIgnoreCase(w, "facet"))
+                in.fail("expected 'facet' or 'endsolid', found '" + TextScanner::show(w) + "'");
             expect("normal");
-            for (int k = 0; k < 3; ++k) in.parseDouble(in.requireToken("normal component"), "normal component");
+            for (int k = 0; k < 3; ++k)
+                in.parseDouble(in.requireToken("normal component"), "normal component");
             expect("outer");
             expect("loop");
             VertexId first = VertexId(out.mesh.positions.size());
@@ -86,9 +91,11 @@ ImportedMesh readAsciiStl(std::span<const std::uint8_t> bytes, const std::string
             for (;;) {
                 std::string_view v = in.requireToken("'vertex' or 'endloop'");
                 if (equalsIgnoreCase(v, "endloop")) break;
-                if (!equalsIgnoreCase(v, "vertex")) in.fail("expected 'vertex' or 'endloop', found '" + TextScanner::show(v) + "'");
+                if (!equalsIgnoreCase(v, "vertex"))
+                    in.fail("expected 'vertex' or 'endloop', found '" + TextScanner::show(v) + "'");
                 Vec3 p;
-                for (int k = 0; k < 3; ++k) p[k] = in.parseDouble(in.requireToken("vertex coordinate"), "coordinate");
+                for (int k = 0; k < 3; ++k)
+                    p[k] = in.parseDouble(in.requireToken("vertex coordinate"), "coordinate");
                 if (out.mesh.positions.size() >= kInvalidId) in.fail("too many vertices");
                 out.mesh.positions.push_back(p);
                 ++corners;
@@ -96,14 +103,17 @@ ImportedMesh readAsciiStl(std::span<const std::uint8_t> bytes, const std::string
             if (corners < 3) in.fail("facet with " + std::to_string(corners) + " vertices");
             // The format says three; a few exporters write planar polygons, kept as fans.
             if (corners > 3) ++polygons;
-            for (VertexId i = 1; i + 1 < corners; ++i) out.mesh.triangles.push_back({first, first + i, first + i + 1});
+            for (VertexId i = 1; i + 1 < corners; ++i)
+                out.mesh.triangles.push_back({first, first + i, first + i + 1});
             expect("endfacet");
             ++out.facesRead;
         }
     }
     out.verticesRead = out.mesh.positions.size();
     out.notes.push_back("facet normals ignored");
-    if (polygons > 0) out.notes.push_back(std::to_string(polygons) + " facets with more than 3 vertices triangulated as fans");
+    if (polygons > 0)
+        out.notes.push_back(std::to_string(polygons) +
+                            " facets with more than 3 vertices triangulated as fans");
     return out;
 }
 
@@ -114,15 +124,27 @@ bool startsWithSolid(std::span<const std::uint8_t> bytes) {
     return rest.size() >= 5 && equalsIgnoreCase(rest.substr(0, 5), "solid");
 }
 
+// Binary data after the header is almost never free of control characters, while ascii STL
+// holds none; this tells a truncated binary file whose header says "solid" from ascii.
+bool looksLikeText(std::span<const std::uint8_t> bytes) {
+    for (std::size_t i = kBinaryHeaderBytes - 4; i < bytes.size(); ++i) {
+        std::uint8_t c = bytes[i];
+        if (c < 32 && c != '\t' && c != '\n' && c != '\r' && c != '\v' && c != '\f') return false;
+    }
+    return true;
+}
+
 } // namespace
 
 ImportedMesh readStl(std::span<const std::uint8_t> bytes, const std::string& name) {
     if (bytes.size() >= kBinaryHeaderBytes) {
         std::uint64_t facets = ByteReader::load<std::uint32_t>(bytes.data() + 80, false);
-        if (kBinaryHeaderBytes + kBinaryFacetBytes * facets == bytes.size()) return readBinaryStl(bytes, name, facets);
-        if (!startsWithSolid(bytes)) return readBinaryStl(bytes, name, facets);
+        if (kBinaryHeaderBytes + kBinaryFacetBytes * facets == bytes.size())
+            return readBinaryStl(bytes, name, facets);
+        if (!startsWithSolid(bytes) || !looksLikeText(bytes)) return readBinaryStl(bytes, name, facets);
     } else if (!startsWithSolid(bytes)) {
-        throwParseErrorAtByte(name, bytes.size(), "too short for a binary STL (84-byte header) and not ascii STL");
+        throwParseErrorAtByte(name, bytes.size(),
+                              "too short for a binary STL (84-byte header) and not ascii STL");
     }
     return readAsciiStl(bytes, name);
 }

@@ -17,7 +17,7 @@
 namespace mrmesh {
 
 class TextScanner {
-public:
+  public:
     // `commentChar` starts a comment that runs to the end of the line; 0 disables comments.
     // Scanning may start at `offset` (on line `line`), after a header read separately.
     TextScanner(std::span<const std::uint8_t> bytes, const std::string& name, char commentChar = 0,
@@ -84,8 +84,10 @@ public:
         std::string_view t = stripPlus(token);
         double value = 0;
         auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-        if (ec == std::errc::result_out_of_range) fail(std::string(what) + " out of double range: '" + show(token) + "'");
-        if (ec != std::errc() || end != t.data() + t.size()) fail(std::string("bad ") + what + ": '" + show(token) + "'");
+        if (ec == std::errc::result_out_of_range)
+            fail(std::string(what) + " out of double range: '" + show(token) + "'");
+        if (ec != std::errc() || end != t.data() + t.size())
+            fail(std::string("bad ") + what + ": '" + show(token) + "'");
         return value;
     }
 
@@ -93,8 +95,10 @@ public:
         std::string_view t = stripPlus(token);
         std::int64_t value = 0;
         auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-        if (ec == std::errc::result_out_of_range) fail(std::string(what) + " out of range: '" + show(token) + "'");
-        if (ec != std::errc() || end != t.data() + t.size()) fail(std::string("bad ") + what + ": '" + show(token) + "'");
+        if (ec == std::errc::result_out_of_range)
+            fail(std::string(what) + " out of range: '" + show(token) + "'");
+        if (ec != std::errc() || end != t.data() + t.size())
+            fail(std::string("bad ") + what + ": '" + show(token) + "'");
         return value;
     }
 
@@ -113,7 +117,7 @@ public:
         return s;
     }
 
-private:
+  private:
     static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
     void skipBlanks() {

@@ -78,14 +78,17 @@ TEST_CASE("objReaderAllowsForwardReferencesToLaterVertices") {
 }
 
 TEST_CASE("objReaderRejectsOutOfRangeIndexWithItsLine") {
-    std::string msg = parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n"); }, "t.obj");
+    std::string msg =
+        parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n"); }, "t.obj");
     CHECK_MESSAGE(msg.find("line 5") != std::string::npos, msg);
 }
 
 TEST_CASE("objReaderRejectsZeroAndTooNegativeIndices") {
-    std::string zero = parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"); }, "t.obj");
+    std::string zero =
+        parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"); }, "t.obj");
     CHECK(zero.find("line 4") != std::string::npos);
-    std::string neg = parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n"); }, "t.obj");
+    std::string neg =
+        parseErrorMessage([] { readObjText("v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n"); }, "t.obj");
     CHECK(neg.find("line 3") != std::string::npos);
     parseErrorMessage([] { readObjText("v 0 0 0\nf 1 1 99999999999999999999999\n"); }, "t.obj");
 }

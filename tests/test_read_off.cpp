@@ -60,14 +60,17 @@ TEST_CASE("offReaderReadsAsciiWithCommentsPolygonsAndFaceColours") {
 }
 
 TEST_CASE("offReaderIgnoresPerVertexDataOfPrefixedVariants") {
-    ImportedMesh c = readOffText("COFF\n4 2 0\n0 0 0 255 0 0 255\n1.5 0 0 0 255 0 255\n1.5 2.25 0 0 0 255 255\n"
-                                 "0 2.25 -0.125 1 1 1 1\n4 0 1 2 3\n3 3 2 1\n");
+    ImportedMesh c =
+        readOffText("COFF\n4 2 0\n0 0 0 255 0 0 255\n1.5 0 0 0 255 0 255\n1.5 2.25 0 0 0 255 255\n"
+                    "0 2.25 -0.125 1 1 1 1\n4 0 1 2 3\n3 3 2 1\n");
     checkKnownMesh(c);
-    ImportedMesh n = readOffText("NOFF 4 2 6\n0 0 0 0 0 1\n1.5 0 0 0 0 1\n1.5 2.25 0 0 0 1\n0 2.25 -0.125 0 0 1\n"
-                                 "4 0 1 2 3\n3 3 2 1\n");
+    ImportedMesh n =
+        readOffText("NOFF 4 2 6\n0 0 0 0 0 1\n1.5 0 0 0 0 1\n1.5 2.25 0 0 0 1\n0 2.25 -0.125 0 0 1\n"
+                    "4 0 1 2 3\n3 3 2 1\n");
     checkKnownMesh(n);
-    ImportedMesh st = readOffText("STnOFF 3\n4 2 0\n0 0 0 0 0\n1.5 0 0 1 0\n1.5 2.25 0 1 1\n0 2.25 -0.125 0 1\n"
-                                  "4 0 1 2 3\n3 3 2 1\n");
+    ImportedMesh st =
+        readOffText("STnOFF 3\n4 2 0\n0 0 0 0 0\n1.5 0 0 1 0\n1.5 2.25 0 1 1\n0 2.25 -0.125 0 1\n"
+                    "4 0 1 2 3\n3 3 2 1\n");
     checkKnownMesh(st);
 }
 
@@ -95,8 +98,8 @@ TEST_CASE("offReaderRejectsCountsLargerThanFile") {
 }
 
 TEST_CASE("offReaderRejectsBadFacesWithLineOrByte") {
-    std::string range = parseErrorMessage(
-        [] { readOffText("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"); }, "t.off");
+    std::string range =
+        parseErrorMessage([] { readOffText("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"); }, "t.off");
     CHECK_MESSAGE(range.find("line 6") != std::string::npos, range);
     parseErrorMessage([] { readOffText("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n"); }, "t.off");
     parseErrorMessage([] { readOffText("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n"); }, "t.off");

@@ -51,7 +51,8 @@ std::vector<std::uint8_t> oddBinaryPly(bool bigEndian) {
         b.put(double(p.z));
         ++i;
     }
-    for (int e = 0; e < 2; ++e) b.put(std::int32_t(2)).put(std::uint16_t(e)).put(std::uint16_t(e + 1)).put(std::uint8_t(7));
+    for (int e = 0; e < 2; ++e)
+        b.put(std::int32_t(2)).put(std::uint16_t(e)).put(std::uint16_t(e + 1)).put(std::uint8_t(7));
     b.put(std::uint32_t(99)).put(std::uint16_t(4));
     for (std::int16_t v : {0, 1, 2, 3}) b.put(v);
     b.put(std::int8_t(2)).put(0.5).put(0.25);
@@ -133,8 +134,9 @@ TEST_CASE("plyReaderAcceptsFaceElementBeforeVertexElement") {
 TEST_CASE("plyReaderRejectsVertexCountLargerThanFile") {
     std::string msg = parseErrorMessage(
         [] {
-            readPlyText("ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
-                        "property float y\nproperty float z\nend_header\n");
+            readPlyText(
+                "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
+                "property float y\nproperty float z\nend_header\n");
         },
         "t.ply");
     CHECK_MESSAGE(msg.find("line 3") != std::string::npos, msg);
@@ -151,7 +153,8 @@ TEST_CASE("plyReaderRejectsVertexCountLargerThanFile") {
 
 TEST_CASE("plyReaderRejectsNegativeCounts") {
     parseErrorMessage(
-        [] { readPlyText("ply\nformat ascii 1.0\nelement vertex -4\nproperty float x\nend_header\n"); }, "t.ply");
+        [] { readPlyText("ply\nformat ascii 1.0\nelement vertex -4\nproperty float x\nend_header\n"); },
+        "t.ply");
     BinaryBuilder b(false);
     b.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
            "property float z\nelement face 1\nproperty list char int vertex_indices\nend_header\n");
@@ -164,7 +167,9 @@ TEST_CASE("plyReaderRejectsNegativeCounts") {
 
 TEST_CASE("plyReaderRejectsOutOfRangeIndices") {
     std::string ascii = parseErrorMessage(
-        [] { readPlyText(std::string(kAsciiHeader) + "0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n3 0 1 4\n3 0 1 2\n"); },
+        [] {
+            readPlyText(std::string(kAsciiHeader) + "0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n3 0 1 4\n3 0 1 2\n");
+        },
         "t.ply");
     CHECK_MESSAGE(ascii.find("line 16") != std::string::npos, ascii);
     BinaryBuilder b(true);
@@ -186,17 +191,21 @@ TEST_CASE("plyReaderRejectsListRunningPastEndOfFile") {
 
 TEST_CASE("plyReaderRejectsBadHeaders") {
     parseErrorMessage([] { readPlyText("plx\nformat ascii 1.0\nend_header\n"); }, "t.ply");
-    parseErrorMessage([] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"); }, "t.ply");
+    parseErrorMessage([] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"); },
+                      "t.ply");
     parseErrorMessage(
-        [] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n"); }, "t.ply");
+        [] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n"); },
+        "t.ply");
     parseErrorMessage(
         [] {
-            readPlyText("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
-                        "property float z\nelement face 0\nproperty list float int vertex_indices\nend_header\n");
+            readPlyText(
+                "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 0\nproperty list float int vertex_indices\nend_header\n");
         },
         "t.ply");
-    parseErrorMessage([] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"); },
-                      "t.ply");
+    parseErrorMessage(
+        [] { readPlyText("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"); },
+        "t.ply");
 }
 
 TEST_CASE("plyReaderReadsSharedBunnyAsciiAndHorseBinary") {

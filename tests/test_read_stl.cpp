@@ -74,6 +74,13 @@ TEST_CASE("stlReaderRejectsTruncatedBinaryWithByteOffset") {
     CHECK_MESSAGE(msg.find("byte " + std::to_string(bytes.size())) != std::string::npos, msg);
 }
 
+TEST_CASE("stlReaderReportsTruncatedBinaryWhoseHeaderSaysSolidAsBinary") {
+    auto bytes = binaryStl("solid but binary", kTwoFacets);
+    bytes.resize(bytes.size() - 20);
+    std::string msg = parseErrorMessage([&] { readStl(bytes, "t.stl"); }, "t.stl");
+    CHECK_MESSAGE(msg.find("truncated binary STL") != std::string::npos, msg);
+}
+
 TEST_CASE("stlReaderRejectsHugeFacetCountInShortFile") {
     auto bytes = binaryStl("binary", kTwoFacets);
     for (int i = 0; i < 4; ++i) bytes[80 + std::size_t(i)] = 0xff;

@@ -48,7 +48,8 @@ void checkEveryPrefix(const Reader& read, const std::vector<std::uint8_t>& file)
     }
 }
 
-void checkFlippedCopies(const Reader& read, const std::vector<std::uint8_t>& file, int copies, unsigned seed) {
+void checkFlippedCopies(const Reader& read, const std::vector<std::uint8_t>& file, int copies,
+                        unsigned seed) {
     std::mt19937 rng(seed);
     std::string what;
     for (int c = 0; c < copies; ++c) {
@@ -58,7 +59,8 @@ void checkFlippedCopies(const Reader& read, const std::vector<std::uint8_t>& fil
             std::size_t at = rng() % copy.size();
             // Half the flips put in characters that matter to the parsers.
             static const char interesting[] = "0123456789-+.e \n#/\xff\x7f\x80";
-            copy[at] = (rng() & 1) ? std::uint8_t(rng()) : std::uint8_t(interesting[rng() % (sizeof interesting - 1)]);
+            copy[at] = (rng() & 1) ? std::uint8_t(rng())
+                                   : std::uint8_t(interesting[rng() % (sizeof interesting - 1)]);
         }
         if (!behaves(read, copy, what)) FAIL("flipped copy " << c << " (seed " << seed << "): " << what);
     }
@@ -72,7 +74,9 @@ void checkReader(const Reader& read, const std::vector<std::uint8_t>& file, unsi
 }
 
 // Small enough that every prefix can be tried quickly.
-TriangleMesh smallMesh() { return icosphere(1); }
+TriangleMesh smallMesh() {
+    return icosphere(1);
+}
 
 std::vector<std::uint8_t> asciiPly() {
     return bytesOf("ply\nformat ascii 1.0\ncomment c\nelement vertex 5\nproperty float x\nproperty float y\n"
@@ -87,9 +91,18 @@ std::vector<std::uint8_t> bigEndianPly() {
     b.text("ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\nproperty double y\n"
            "property float z\nproperty list short uint8 extra\nelement face 2\n"
            "property list uint int16 vertex_indices\nend_header\n");
-    for (int i = 0; i < 4; ++i) b.put(float(i & 1)).put(double(i >> 1)).put(float(i) * 0.25f).put(std::int16_t(1)).put(std::uint8_t(i));
+    for (int i = 0; i < 4; ++i)
+        b.put(float(i & 1))
+            .put(double(i >> 1))
+            .put(float(i) * 0.25f)
+            .put(std::int16_t(1))
+            .put(std::uint8_t(i));
     b.put(std::uint32_t(3)).put(std::int16_t(0)).put(std::int16_t(1)).put(std::int16_t(2));
-    b.put(std::uint32_t(4)).put(std::int16_t(0)).put(std::int16_t(1)).put(std::int16_t(3)).put(std::int16_t(2));
+    b.put(std::uint32_t(4))
+        .put(std::int16_t(0))
+        .put(std::int16_t(1))
+        .put(std::int16_t(3))
+        .put(std::int16_t(2));
     return b.bytes;
 }
 
@@ -110,7 +123,8 @@ std::vector<std::uint8_t> asciiStl(const TriangleMesh& m) {
         s += " facet normal 0 0 1\n  outer loop\n";
         for (VertexId v : t) {
             const Vec3& p = m.positions[v];
-            s += "   vertex " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+            s += "   vertex " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) +
+                 "\n";
         }
         s += "  endloop\n endfacet\n";
     }
@@ -119,10 +133,12 @@ std::vector<std::uint8_t> asciiStl(const TriangleMesh& m) {
 
 std::vector<std::uint8_t> binaryStl(const TriangleMesh& m) {
     BinaryBuilder b(false);
-    b.text("solid looks like ascii but is binary" + std::string(44, ' ')).put(std::uint32_t(m.triangles.size()));
+    b.text("solid looks like ascii but is binary" + std::string(44, ' '))
+        .put(std::uint32_t(m.triangles.size()));
     for (const Triangle& t : m.triangles) {
         for (int k = 0; k < 3; ++k) b.put(0.0f);
-        for (VertexId v : t) b.put(float(m.positions[v].x)).put(float(m.positions[v].y)).put(float(m.positions[v].z));
+        for (VertexId v : t)
+            b.put(float(m.positions[v].x)).put(float(m.positions[v].y)).put(float(m.positions[v].z));
         b.put(std::uint16_t(0));
     }
     return b.bytes;
@@ -143,8 +159,9 @@ TEST_CASE("objReaderSurvivesTruncationAndByteFlips") {
     else
         file = encodeObj(smallMesh());
     checkReader(kObj, file, 1);
-    checkReader(kObj, bytesOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\n"
-                              "f -4//1 -3//1 -1//1\n"),
+    checkReader(kObj,
+                bytesOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\n"
+                        "f -4//1 -3//1 -1//1\n"),
                 2);
 }
 
@@ -157,8 +174,9 @@ TEST_CASE("plyReaderSurvivesTruncationAndByteFlips") {
 TEST_CASE("offReaderSurvivesTruncationAndByteFlips") {
     TriangleMesh m = smallMesh();
     checkReader(kOff, encodeOff(m), 6);
-    checkReader(kOff, bytesOf("COFF\n# c\n4 2 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n0 1 0 1 1 1 1\n"
-                              "4 0 1 2 3 255 0 0\n3 0 2 3\n"),
+    checkReader(kOff,
+                bytesOf("COFF\n# c\n4 2 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n0 1 0 1 1 1 1\n"
+                        "4 0 1 2 3 255 0 0\n3 0 2 3\n"),
                 7);
     checkReader(kOff, binaryOff(m, true, true), 8);
     checkReader(kOff, binaryOff(m, false, false), 9);

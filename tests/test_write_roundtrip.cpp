@@ -24,14 +24,17 @@ TriangleMesh awkwardMesh() {
     TriangleMesh m = torus(12, 8);
     std::mt19937_64 rng(20240611);
     std::uniform_real_distribution<double> jitter(-1, 1);
-    for (Vec3& p : m.positions) p = Vec3{p.x * std::numbers::pi + jitter(rng) * 1e-9, p.y * 1e7 + jitter(rng),
-                                         p.z / 3.0 + jitter(rng) * 1e-300};
+    for (Vec3& p : m.positions)
+        p = Vec3{p.x * std::numbers::pi + jitter(rng) * 1e-9, p.y * 1e7 + jitter(rng),
+                 p.z / 3.0 + jitter(rng) * 1e-300};
     m.positions[0] = {-0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max()};
     m.positions[1] = {std::numeric_limits<double>::lowest(), 1e-310, 0.1};
     return m;
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void checkExactlyEqual(const TriangleMesh& a, const TriangleMesh& b) {
     REQUIRE(a.positions.size() == b.positions.size());

@@ -18,7 +18,9 @@
 
 namespace mrmesh::test {
 
-inline std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+inline std::vector<std::uint8_t> bytesOf(const std::string& s) {
+    return {s.begin(), s.end()};
+}
 
 inline std::vector<std::uint8_t> readFileBytes(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
@@ -59,7 +61,8 @@ inline std::string parseErrorMessage(const std::function<void()>& call, const st
         std::string msg = e.what();
         CHECK(e.kind() == ErrorKind::Parse);
         CHECK_MESSAGE(msg.find(file + ": ") == 0, msg);
-        CHECK_MESSAGE((msg.find(": line ") != std::string::npos || msg.find(": byte ") != std::string::npos), msg);
+        CHECK_MESSAGE((msg.find(": line ") != std::string::npos || msg.find(": byte ") != std::string::npos),
+                      msg);
         return msg;
     } catch (const std::exception& e) {
         FAIL("expected mrmesh::Error(Parse), got std::exception: " << e.what());
