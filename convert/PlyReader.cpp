@@ -281,7 +281,7 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
             for (const PlyProperty& p : e.properties) {
                 if (!p.isList) {
                     std::size_t size = plyTypeSize(p.valueType);
-                    in.require(size, "vertex record");
+                    in.require(size, "record");
                     if (p.role != Role::Skip) {
                         double v = loadDouble(p.valueType, bytes.data() + in.offset(), be);
                         positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
