@@ -6,7 +6,7 @@
 //   4. drop degenerate faces (an index repeated after welding)
 //   5. drop zero-area faces (three distinct but exactly collinear points, exact predicate)
 //   6. drop duplicate faces (same three vertices in any order; the first one is kept)
-//   7. repair non-manifold edges (more than two faces): see Clean.cpp for the rule
+//   7. repair non-manifold edges (more than two faces): see RepairNonManifold.h for the rule
 //   8. split non-manifold vertices (more than one fan of faces) into one vertex per fan
 //   9. orient each component consistently; closed components outward (positive volume)
 //  10. drop unreferenced vertices (vertex ids are compacted, order kept)
@@ -22,9 +22,9 @@
 namespace mrmesh {
 
 struct CleanOptions {
-    double weldTolerance = 0.0;     // absolute; 0 welds exact duplicates only
-    bool repairNonManifold = true;  // false: refuse non-manifold edges and vertices instead
-    bool orientOutward = true;      // flip closed components with negative signed volume
+    double weldTolerance = 0.0;    // absolute; 0 welds exact duplicates only
+    bool repairNonManifold = true; // false: refuse non-manifold edges and vertices instead
+    bool orientOutward = true;     // flip closed components with negative signed volume
 };
 
 struct CleanReport {
@@ -36,15 +36,19 @@ struct CleanReport {
     std::uint64_t duplicateFaces = 0;       // dropped: same vertex set as an earlier face
     std::uint64_t nonManifoldEdges = 0;     // edges with more than two faces, repaired
     std::uint64_t detachedFaces = 0;        // faces cut loose from a non-manifold edge
+    std::uint64_t isolatedFaces = 0;        // detached faces that had to be cut off all edges
     std::uint64_t nonManifoldVertices = 0;  // vertices with several fans, split
     std::uint64_t addedVertices = 0;        // copies made by the two repairs above
     std::uint64_t flippedFaces = 0;         // faces reoriented to agree with their component
+    std::uint64_t invertedComponents = 0;   // closed components reversed to face outward
     bool orientable = true;
     std::string refusal; // empty when the result is a manifold orientable non-empty mesh
 };
 
-// Throws Error(Mesh) only for non-finite coordinates; every other problem is repaired or
-// reported in `report.refusal`.
+// Throws Error(Mesh) only for non-finite coordinates and out-of-range indices; every other
+// problem is repaired or reported in `report.refusal`. The counts add up: output vertices =
+// input vertices - weldedExact - weldedTolerance - unreferencedVertices + addedVertices, and
+// output faces = input faces - degenerateFaces - zeroAreaFaces - duplicateFaces.
 TriangleMesh cleanMesh(const TriangleMesh& input, const CleanOptions& options, CleanReport& report);
 
 } // namespace mrmesh
