@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
 
     cli::Context ctx;
     app.add_flag("-q,--quiet", ctx.quiet, "Print nothing but errors");
+    cli::addCheckCommand(app, ctx);
+    cli::addConvertCommand(app, ctx);
     cli::addCompareCommand(app, ctx);
 
 

@@ -1,24 +1,13 @@
 #include "mesh/Topology.h"
 
+#include "mesh/UnionFind.h"
+
 #include <algorithm>
 #include <numeric>
 
 namespace mrmesh {
 
 namespace {
-
-struct UnionFind {
-    std::vector<std::uint32_t> parent;
-    explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-    std::uint32_t find(std::uint32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a), b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-};
 
 // One face corner's edge, sorted so that equal undirected edges are adjacent.
 struct EdgeUse {

@@ -1,0 +1,128 @@
+// The `mrmesh` program as a user meets it: exit codes, messages, JSON.
+#include "support/RunCli.h"
+#include "support/SharedMeshes.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace mrmesh::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tempDir() {
+    fs::path d = fs::temp_directory_path() / ("mrmesh_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+std::string sample(const std::string& name) { return (sourceDir() / "data" / name).string(); }
+
+std::string writeText(const std::string& name, const std::string& text) {
+    fs::path p = tempDir() / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+} // namespace
+
+TEST_CASE("cliVersionAndHelpExitZero") {
+    CliResult v = runCli({"--version"});
+    CHECK(v.exitCode == 0);
+    CHECK(v.out.find("mrmesh") != std::string::npos);
+    CHECK(runCli({"--help"}).exitCode == 0);
+    CHECK(runCli({"check", "--help"}).exitCode == 0);
+    CHECK(runCli({"compare", "--help"}).exitCode == 0);
+}
+
+TEST_CASE("cliUsageErrorsExitTwo") {
+    CHECK(runCli({}).exitCode == 2);
+    CHECK(runCli({"frobnicate"}).exitCode == 2);
+    CHECK(runCli({"check"}).exitCode == 2);
+    CHECK(runCli({"check", sample("spot.obj"), "--weld-tolerance", "abc"}).exitCode == 2);
+}
+
+TEST_CASE("cliMissingFileExitsTwoNamingTheFile") {
+    CliResult r = runCli({"check", "/nonexistent/mesh.obj"});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find("/nonexistent/mesh.obj") != std::string::npos);
+}
+
+TEST_CASE("cliCheckSampleMeshReportsClosedGenusZero") {
+    CliResult r = runCli({"check", sample("spot.obj"), "--json"});
+    REQUIRE(r.exitCode == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["vertices"] == 2930);
+    CHECK(j["faces"] == 5856);
+    CHECK(j["components"] == 1);
+    CHECK(j["boundary_loops"] == 0);
+    CHECK(j["genus"] == 0);
+    CHECK(j["manifold"] == true);
+    CHECK(j["diagonal"].get<double>() > 0);
+    CHECK(j["repairs"].is_object());
+}
+
+TEST_CASE("cliCheckRefusesMoebiusStripWithExitOne") {
+    // A strip of 6 quads whose ends are glued with a half twist.
+    std::string obj;
+    const int n = 6;
+    for (int i = 0; i < n; ++i) {
+        double a = 2 * M_PI * i / n;
+        for (int s : {-1, 1}) {
+            double w = 0.3 * s, tw = a / 2;
+            obj += "v " + std::to_string((1 + w * std::cos(tw)) * std::cos(a)) + " " +
+                   std::to_string((1 + w * std::cos(tw)) * std::sin(a)) + " " + std::to_string(w * std::sin(tw)) +
+                   "\n";
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        int a0 = 2 * i + 1, a1 = 2 * i + 2;
+        int b0 = 2 * ((i + 1) % n) + 1, b1 = 2 * ((i + 1) % n) + 2;
+        if (i == n - 1) std::swap(b0, b1); // the half twist
+        obj += "f " + std::to_string(a0) + " " + std::to_string(b0) + " " + std::to_string(b1) + " " +
+               std::to_string(a1) + "\n";
+    }
+    CliResult r = runCli({"check", writeText("moebius.obj", obj), "--json"});
+    CHECK(r.exitCode == 1);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["orientable"] == false);
+    CHECK(r.err.find("orientable") != std::string::npos);
+}
+
+TEST_CASE("cliCheckRefusesNanCoordinates") {
+    CliResult r = runCli({"check", writeText("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n")});
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("finite") != std::string::npos);
+}
+
+TEST_CASE("cliCheckMalformedFileExitsTwo") {
+    CliResult r = runCli({"check", writeText("bad.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\n")});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find("bad.ply") != std::string::npos);
+}
+
+TEST_CASE("cliConvertRoundTripsThroughEveryWritableFormat") {
+    for (std::string ext : {".obj", ".ply", ".off"}) {
+        std::string out = (tempDir() / ("spot" + ext)).string();
+        CliResult c = runCli({"convert", sample("spot.obj"), out, "--quiet"});
+        REQUIRE(c.exitCode == 0);
+        CliResult d = runCli({"compare", sample("spot.obj"), out, "--json", "--samples", "20000"});
+        REQUIRE(d.exitCode == 0);
+        auto j = nlohmann::json::parse(d.out);
+        CHECK(j["hausdorff"].get<double>() <= 1e-6 * j["diagonal"].get<double>());
+    }
+    CHECK(runCli({"convert", sample("spot.obj"), (tempDir() / "x.unknown").string()}).exitCode == 2);
+}
+
+TEST_CASE("cliCompareMeshWithItselfIsZero") {
+    CliResult r = runCli({"compare", sample("cat_head.obj"), sample("cat_head.obj"), "--json", "--samples", "10000"});
+    REQUIRE(r.exitCode == 0);
+    auto j = nlohmann::json::parse(r.out);
+    // A curved mesh against itself: each sample is a rounded point, so ~1e-16, not exactly 0.
+    CHECK(j["hausdorff"].get<double>() <= 1e-13 * j["diagonal"].get<double>());
+    CHECK(j["rms"].get<double>() <= 1e-13 * j["diagonal"].get<double>());
+}
