@@ -52,15 +52,21 @@ std::optional<Barycentric> BaseComplexAdjacency::expressIn(const BasePoint& p, s
     const Triangle& to = faces_[g];
     Barycentric out{0, 0, 0};
     double sum = 0;
+    bool dropped = false;
     for (int k = 0; k < 3; ++k) {
-        if (!(p.bary[k] > kSupportTolerance)) continue;
+        if (!(p.bary[k] > kSupportTolerance)) {
+            dropped |= p.bary[k] != 0;
+            continue;
+        }
         auto it = std::find(to.begin(), to.end(), from[k]);
         if (it == to.end()) return std::nullopt;
         out[it - to.begin()] = p.bary[k];
         sum += p.bary[k];
     }
     if (!(sum > 0)) return std::nullopt;
-    for (double& x : out) x /= sum;
+    // Clean weights are copied bit for bit, so moving a point between faces round-trips.
+    if (dropped)
+        for (double& x : out) x /= sum;
     return out;
 }
 

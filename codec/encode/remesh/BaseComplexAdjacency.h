@@ -16,7 +16,7 @@
 namespace mrmesh {
 
 class BaseComplexAdjacency {
-public:
+  public:
     BaseComplexAdjacency() = default;
     // Throws Error(Mesh) when an edge of K⁰ has more than two faces or a face repeats a vertex.
     explicit BaseComplexAdjacency(const BaseComplex& base);
@@ -36,14 +36,14 @@ public:
     static constexpr double kSupportTolerance = 1e-12;
 
     // p's coordinates in base face g, or nothing when g does not contain p. Coordinates of
-    // corners p does not touch are exactly 0 (the tiny weights are dropped and the rest
-    // renormalised), so the result lies exactly on g's edge.
+    // corners p does not touch are exactly 0 (tiny weights are dropped and the rest
+    // renormalised), so the result lies exactly on g's edge; other weights are copied exactly.
     std::optional<Barycentric> expressIn(const BasePoint& p, std::uint32_t g) const;
     // p written in the lowest-numbered base face containing it. Evaluating ρ always in that
     // face makes a point shared by two faces map to bit-identical 3D positions.
     BasePoint canonical(const BasePoint& p) const;
 
-private:
+  private:
     std::vector<Triangle> faces_;
     std::vector<std::uint32_t> opposite_;
     std::vector<std::uint32_t> vertexStart_, vertexFaces_;

@@ -16,7 +16,8 @@ Barycentric barycentricIn(const ParamTriangle& t, ParamPoint p) {
     return {1.0 - b1 - b2, b1, b2};
 }
 
-ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles) : triangles_(std::move(triangles)) {
+ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
+    : triangles_(std::move(triangles)) {
     if (triangles_.empty()) return;
     lo_ = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     hi_ = {-lo_.u, -lo_.v};
@@ -82,8 +83,8 @@ GridLocation ParamTriangleGrid::locate(ParamPoint p) const {
     std::size_t c = std::size_t(cellY(p.v)) * nx_ + cellX(p.u);
     double minBary = 0;
     GridLocation found = bestOf(
-        std::span<const std::uint32_t>(cellItems_.data() + cellStart_[c], cellStart_[c + 1] - cellStart_[c]), p,
-        minBary);
+        std::span<const std::uint32_t>(cellItems_.data() + cellStart_[c], cellStart_[c + 1] - cellStart_[c]),
+        p, minBary);
     // Points on edges come out a few ulps outside: accept them rather than search further.
     constexpr double kRounding = 1e-12;
     if (found.triangle == kInvalidId || minBary < -kRounding) {

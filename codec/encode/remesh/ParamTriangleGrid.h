@@ -19,14 +19,28 @@ struct ParamPoint {
     double u = 0, v = 0;
 };
 
-constexpr ParamPoint paramPoint(const Barycentric& b) { return {b[1], b[2]}; }
-constexpr Barycentric toBarycentric(const ParamPoint& p) { return {1.0 - p.u - p.v, p.u, p.v}; }
-constexpr ParamPoint operator+(ParamPoint a, ParamPoint b) { return {a.u + b.u, a.v + b.v}; }
-constexpr ParamPoint operator-(ParamPoint a, ParamPoint b) { return {a.u - b.u, a.v - b.v}; }
-constexpr ParamPoint operator*(double s, ParamPoint a) { return {s * a.u, s * a.v}; }
-constexpr double cross(ParamPoint a, ParamPoint b) { return a.u * b.v - a.v * b.u; }
+constexpr ParamPoint paramPoint(const Barycentric& b) {
+    return {b[1], b[2]};
+}
+constexpr Barycentric toBarycentric(const ParamPoint& p) {
+    return {1.0 - p.u - p.v, p.u, p.v};
+}
+constexpr ParamPoint operator+(ParamPoint a, ParamPoint b) {
+    return {a.u + b.u, a.v + b.v};
+}
+constexpr ParamPoint operator-(ParamPoint a, ParamPoint b) {
+    return {a.u - b.u, a.v - b.v};
+}
+constexpr ParamPoint operator*(double s, ParamPoint a) {
+    return {s * a.u, s * a.v};
+}
+constexpr double cross(ParamPoint a, ParamPoint b) {
+    return a.u * b.v - a.v * b.u;
+}
 // Twice the signed area of (a, b, c); positive when counter-clockwise.
-constexpr double orient(ParamPoint a, ParamPoint b, ParamPoint c) { return cross(b - a, c - a); }
+constexpr double orient(ParamPoint a, ParamPoint b, ParamPoint c) {
+    return cross(b - a, c - a);
+}
 
 using ParamTriangle = std::array<ParamPoint, 3>;
 
@@ -39,7 +53,7 @@ struct GridLocation {
 };
 
 class ParamTriangleGrid {
-public:
+  public:
     ParamTriangleGrid() = default;
     // About one cell per triangle: O(1) expected candidates per query for triangles of
     // comparable size. Degenerate triangles are kept but never returned by locate.
@@ -56,7 +70,7 @@ public:
     // Indices of the triangles whose bounding box may meet the box [lo, hi], sorted, unique.
     std::vector<std::uint32_t> candidatesInBox(ParamPoint lo, ParamPoint hi) const;
 
-private:
+  private:
     int cellX(double u) const;
     int cellY(double v) const;
     // The candidate p is least outside of, and how far outside (negative minimum barycentric).
@@ -65,8 +79,8 @@ private:
     std::vector<ParamTriangle> triangles_;
     ParamPoint lo_{}, hi_{};
     int nx_ = 0, ny_ = 0;
-    double sx_ = 0, sy_ = 0;                // cells per unit length
-    std::vector<std::uint32_t> cellStart_;  // CSR: cell c holds cellItems_[cellStart_[c] .. cellStart_[c+1])
+    double sx_ = 0, sy_ = 0;               // cells per unit length
+    std::vector<std::uint32_t> cellStart_; // CSR: cell c holds cellItems_[cellStart_[c] .. cellStart_[c+1])
     std::vector<std::uint32_t> cellItems_;
 };
 

@@ -147,11 +147,14 @@ ParamTriangle ParametrizationQueries::paramTriangle(FaceId f) const {
             paramPoint(p_->cornerParams[3 * f + 2])};
 }
 
-MeshPoint ParametrizationQueries::locate(const BasePoint& x) const { return locateInFace(adjacency_.canonical(x)); }
+MeshPoint ParametrizationQueries::locate(const BasePoint& x) const {
+    return locateInFace(adjacency_.canonical(x));
+}
 
 MeshPoint ParametrizationQueries::locateInFace(const BasePoint& x) const {
     GridLocation g = grids_[x.baseFace].locate(paramPoint(x.bary));
-    if (g.triangle == kInvalidId) throwMeshError("base face " + std::to_string(x.baseFace) + " has no M' faces");
+    if (g.triangle == kInvalidId)
+        throwMeshError("base face " + std::to_string(x.baseFace) + " has no M' faces");
     return {facesOfBase_[x.baseFace][g.triangle], g.bary};
 }
 

@@ -33,7 +33,7 @@ void validateParametrization(const Parametrization& p, const ParametrizationChec
 // Point location and evaluation over a parametrization, which must outlive this object.
 // Construction is O(|M'|); every query is O(1) expected.
 class ParametrizationQueries {
-public:
+  public:
     explicit ParametrizationQueries(const Parametrization& p);
 
     const Parametrization& parametrization() const { return *p_; }
@@ -57,7 +57,7 @@ public:
     // ρ⁻¹: linear on each face of M'.
     BasePoint inverse(const MeshPoint& y) const;
 
-private:
+  private:
     const Parametrization* p_;
     BaseComplexAdjacency adjacency_;
     std::vector<std::vector<FaceId>> facesOfBase_;

@@ -51,7 +51,8 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                   std::uint32_t face, Accumulator& acc) {
     if (meshEdges.empty() || knotEdges.empty()) return;
     // The base face is the triangle u, v ≥ 0, u + v ≤ 1 of its frame.
-    const int side = std::clamp(int(std::ceil(std::sqrt(double(meshEdges.size() + knotEdges.size())))), 1, 2048);
+    const int side =
+        std::clamp(int(std::ceil(std::sqrt(double(meshEdges.size() + knotEdges.size())))), 1, 2048);
     auto cell = [&](double x) { return std::clamp(int(std::floor(x * side)), 0, side - 1); };
     struct Box {
         int x0, y0, x1, y1;
@@ -61,7 +62,8 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                    cell(std::max(e.a.v, e.b.v))};
     };
     std::vector<Box> meshBox(meshEdges.size()), knotBox(knotEdges.size());
-    std::vector<std::vector<std::uint32_t>> meshInCell(std::size_t(side) * side), knotInCell(meshInCell.size());
+    std::vector<std::vector<std::uint32_t>> meshInCell(std::size_t(side) * side),
+        knotInCell(meshInCell.size());
     for (std::uint32_t i = 0; i < meshEdges.size(); ++i) {
         Box b = meshBox[i] = box(meshEdges[i]);
         for (int y = b.y0; y <= b.y1; ++y)
@@ -79,7 +81,8 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                 for (std::uint32_t j : knotInCell[c]) {
                     // Both boxes contain every cell of their intersection: test the pair in its
                     // lowest cell only.
-                    if (std::max(meshBox[i].x0, knotBox[j].x0) != x || std::max(meshBox[i].y0, knotBox[j].y0) != y)
+                    if (std::max(meshBox[i].x0, knotBox[j].x0) != x ||
+                        std::max(meshBox[i].y0, knotBox[j].y0) != y)
                         continue;
                     const ParamEdge& m = meshEdges[i];
                     const ParamEdge& k = knotEdges[j];
@@ -111,7 +114,8 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
     const std::vector<Vec3>& knotPos = remesh.mesh.positions;
     Accumulator acc;
     // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
-    std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId), knotSeen(k.vertexCount(), kInvalidId);
+    std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
+        knotSeen(k.vertexCount(), kInvalidId);
 
     for (std::uint32_t face = 0; face < rho.baseFaceCount(); ++face) {
         const std::vector<FaceId>& meshFaces = rho.facesOfBaseFace(face);
@@ -161,7 +165,8 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
             FaceId f = meshFaces[s / 3];
             int c = int(s % 3), d = (c + 1) % 3;
             meshEdges.push_back({paramPoint(p.cornerParams[3 * f + c]), paramPoint(p.cornerParams[3 * f + d]),
-                                 p.mesh.positions[p.mesh.triangles[f][c]], p.mesh.positions[p.mesh.triangles[f][d]]});
+                                 p.mesh.positions[p.mesh.triangles[f][c]],
+                                 p.mesh.positions[p.mesh.triangles[f][d]]});
         }
         for (std::uint32_t s : uniqueEdgeSides(knotFaces)) {
             std::uint32_t i = s / 3;

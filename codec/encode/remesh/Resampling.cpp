@@ -94,7 +94,8 @@ Barycentric knotIn(const Remesh& r, const ParametrizationQueries& rho, VertexId 
     return *b;
 }
 
-double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, VertexId v, const ResamplingOptions& o) {
+double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, VertexId v,
+                      const ResamplingOptions& o) {
     const SubdivisionConnectivity& k = r.connectivity;
     const int coarseLevel = k.level[v] - 1;
     const std::vector<Triangle>& coarse = k.faces[coarseLevel];
@@ -113,7 +114,8 @@ double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, Vertex
         s.p2 = paramPoint(knotIn(r, rho, forward ? to : from, face));
         s.apex = paramPoint(knotIn(r, rho, apex, face));
         s.sign = orient(s.apex, s.p2, s.p1) >= 0 ? 1.0 : -1.0;
-        ParamTriangle tri{paramPoint(knotIn(r, rho, from, face)), paramPoint(knotIn(r, rho, to, face)), s.apex};
+        ParamTriangle tri{paramPoint(knotIn(r, rho, from, face)), paramPoint(knotIn(r, rho, to, face)),
+                          s.apex};
         if (!(orient(tri[0], tri[1], tri[2]) > 0)) continue; // a degenerate face has no area to split
         s.pieces = clipMeshTo(rho, face, tri);
         total += weightedArea(s.pieces);
@@ -138,9 +140,12 @@ double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, Vertex
 
 bool isGeometricLevel(int level, const ResamplingOptions& o) {
     switch (o.strategy) {
-    case SamplingStrategy::Parametric: return false;
-    case SamplingStrategy::Geometric: return true;
-    case SamplingStrategy::Hybrid: return level <= o.geometricLevels;
+    case SamplingStrategy::Parametric:
+        return false;
+    case SamplingStrategy::Geometric:
+        return true;
+    case SamplingStrategy::Hybrid:
+        return level <= o.geometricLevels;
     }
     return false;
 }
@@ -207,13 +212,15 @@ TriangleMesh remeshAtLevel(const Remesh& r, int level) {
     return m;
 }
 
-std::array<Barycentric, 3> faceKnots(const Remesh& r, const ParametrizationQueries& rho, int level, FaceId t) {
+std::array<Barycentric, 3> faceKnots(const Remesh& r, const ParametrizationQueries& rho, int level,
+                                     FaceId t) {
     std::uint32_t face = SubdivisionConnectivity::baseFaceOf(t, level);
     const Triangle& f = r.connectivity.faces[level][t];
     return {knotIn(r, rho, f[0], face), knotIn(r, rho, f[1], face), knotIn(r, rho, f[2], face)};
 }
 
-double mappedArea(const ParametrizationQueries& rho, std::uint32_t baseFace, const std::array<Barycentric, 3>& c) {
+double mappedArea(const ParametrizationQueries& rho, std::uint32_t baseFace,
+                  const std::array<Barycentric, 3>& c) {
     ParamTriangle tri{paramPoint(c[0]), paramPoint(c[1]), paramPoint(c[2])};
     if (orient(tri[0], tri[1], tri[2]) < 0) std::swap(tri[1], tri[2]);
     return weightedArea(clipMeshTo(rho, baseFace, tri));

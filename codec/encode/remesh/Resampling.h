@@ -31,8 +31,9 @@ struct Remesh {
     // x_i^J: each vertex's knot, in the lowest-numbered base face containing it (kInvalidId
     // base face for a base vertex without faces).
     std::vector<BasePoint> knots;
-    std::vector<double> splitParameter; // λ of each new vertex along parents[0] → parents[1]; 0 for base vertices
-    TriangleMesh mesh;                  // M^J: positions ρ(x_i^J), faces of level J
+    std::vector<double>
+        splitParameter; // λ of each new vertex along parents[0] → parents[1]; 0 for base vertices
+    TriangleMesh mesh;  // M^J: positions ρ(x_i^J), faces of level J
 
     int level() const { return connectivity.levels(); }
 };
@@ -44,11 +45,13 @@ void refineRemesh(Remesh& remesh, const ParametrizationQueries& rho, const Resam
 // M^j for j ≤ J: vertices 0..vertexCountAtLevel[j]-1 and the faces of level j.
 TriangleMesh remeshAtLevel(const Remesh& remesh, int level);
 // The knots of face t of level j, written in its base face t >> 2j.
-std::array<Barycentric, 3> faceKnots(const Remesh& remesh, const ParametrizationQueries& rho, int level, FaceId t);
+std::array<Barycentric, 3> faceKnots(const Remesh& remesh, const ParametrizationQueries& rho, int level,
+                                     FaceId t);
 
 // 3D area of ρ(triangle) for a triangle of base face `baseFace` given by its corner coords,
 // computed exactly by clipping the param triangles of M' against it (ρ is affine on each).
-double mappedArea(const ParametrizationQueries& rho, std::uint32_t baseFace, const std::array<Barycentric, 3>& corners);
+double mappedArea(const ParametrizationQueries& rho, std::uint32_t baseFace,
+                  const std::array<Barycentric, 3>& corners);
 
 // Spread of the triangle areas of a mesh relative to their mean (how uniform §7.1 made M^J).
 struct AreaSpread {

@@ -25,7 +25,8 @@ SubdivisionConnectivity subdivisionConnectivity(const BaseComplex& base, int lev
 void addSubdivisionLevel(SubdivisionConnectivity& k) {
     const std::vector<Triangle>& coarse = k.faces.back();
     const int level = k.levels() + 1;
-    if (level > 15) throwMeshError("subdivision level " + std::to_string(level) + " exceeds the face id range");
+    if (level > 15)
+        throwMeshError("subdivision level " + std::to_string(level) + " exceeds the face id range");
     std::unordered_map<std::uint64_t, VertexId> split;
     split.reserve(coarse.size() * 2);
     std::vector<Triangle> fine(4 * coarse.size());

@@ -1,0 +1,116 @@
+#include "codec/encode/remesh/SubdivisionConnectivity.h"
+#include "mesh/Topology.h"
+#include "support/SubdividedParametrization.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+using namespace mrmesh;
+
+namespace {
+
+std::uint64_t undirectedEdges(const std::vector<Triangle>& tris) {
+    std::set<std::pair<VertexId, VertexId>> e;
+    for (const Triangle& t : tris)
+        for (int k = 0; k < 3; ++k) e.insert(std::minmax(t[k], t[(k + 1) % 3]));
+    return e.size();
+}
+
+TriangleMesh asMesh(const std::vector<Triangle>& tris, std::size_t vertices) {
+    TriangleMesh m;
+    m.positions.resize(vertices);
+    m.triangles = tris;
+    return m;
+}
+
+} // namespace
+
+TEST_CASE("subdivisionCountsFollowTheClosedFormAndKeepTheEulerCharacteristic") {
+    for (const test::CoarseCase& c : test::coarseCases()) {
+        CAPTURE(c.name);
+        BaseComplex base{c.base.triangles, std::vector<VertexId>(c.base.vertexCount(), 0)};
+        SubdivisionConnectivity k = subdivisionConnectivity(base, 4);
+        REQUIRE(k.levels() == 4);
+        const std::uint64_t r = base.faces.size(), m = base.vertexCount(), e0 = undirectedEdges(base.faces);
+        MeshTopology t0 = analyzeTopology(c.base);
+        std::uint64_t vertices = m;
+        for (int j = 0; j <= 4; ++j) {
+            CAPTURE(j);
+            // Each split doubles the edges and adds three inside every face:
+            // E_j = 2^j E_0 + 3 r 2^(j-1) (2^j - 1); V_j = m + E_0 + ... + E_(j-1).
+            const std::uint64_t p2 = 1ull << j;
+            const std::uint64_t ej = p2 * e0 + 3 * r * p2 * (p2 - 1) / 2;
+            CHECK(k.faces[j].size() == r * p2 * p2);
+            CHECK(k.vertexCountAtLevel[j] == vertices);
+            CHECK(undirectedEdges(k.faces[j]) == ej);
+            MeshTopology tj = analyzeTopology(asMesh(k.faces[j], k.vertexCountAtLevel[j]));
+            CHECK(tj.eulerCharacteristic == t0.eulerCharacteristic);
+            CHECK(tj.boundaryLoops == t0.boundaryLoops);
+            CHECK(tj.components.size() == t0.components.size());
+            CHECK(tj.manifold());
+            CHECK(tj.misorientedEdges == 0);
+            vertices += ej;
+        }
+        // Closed surfaces: 3r = 2E_0, so V_J = m + E_0 (4^J - 1) / 3.
+        if (t0.boundaryLoops == 0) CHECK(k.vertexCount() == m + e0 * (256 - 1) / 3);
+    }
+}
+
+TEST_CASE("newVerticesSplitEdgesOfThePreviousLevelInFirstMetOrder") {
+    for (const test::CoarseCase& c : test::coarseCases()) {
+        CAPTURE(c.name);
+        BaseComplex base{c.base.triangles, std::vector<VertexId>(c.base.vertexCount(), 0)};
+        SubdivisionConnectivity k = subdivisionConnectivity(base, 3);
+        for (VertexId v = 0; v < k.baseVertexCount; ++v) CHECK(k.level[v] == 0);
+        for (int j = 1; j <= 3; ++j) {
+            const std::vector<Triangle>& coarse = k.faces[j - 1];
+            // Re-derive the numbering: edges in face order, corner order, first occurrence.
+            std::map<std::pair<VertexId, VertexId>, VertexId> expected;
+            VertexId next = k.vertexCountAtLevel[j - 1];
+            for (const Triangle& t : coarse)
+                for (int e = 0; e < 3; ++e)
+                    if (expected.emplace(std::minmax(t[e], t[(e + 1) % 3]), next).second) ++next;
+            CHECK(next == k.vertexCountAtLevel[j]);
+            for (VertexId v = k.vertexCountAtLevel[j - 1]; v < k.vertexCountAtLevel[j]; ++v) {
+                CHECK(k.level[v] == j);
+                auto [a, b] = k.parents[v];
+                CHECK(a < k.vertexCountAtLevel[j - 1]);
+                CHECK(b < k.vertexCountAtLevel[j - 1]);
+                CHECK(expected.at(std::minmax(a, b)) == v);
+                std::uint32_t s = k.parentEdgeSides[v][0];
+                CHECK(coarse[s / 3][s % 3] == a);
+                CHECK(coarse[s / 3][(s % 3 + 1) % 3] == b);
+                if (std::uint32_t s2 = k.parentEdgeSides[v][1]; s2 != kInvalidId) {
+                    CHECK(coarse[s2 / 3][s2 % 3] == b);
+                    CHECK(coarse[s2 / 3][(s2 % 3 + 1) % 3] == a);
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("childrenOfAFaceFollowTheDocumentedCornerOrder") {
+    BaseComplex base{test::octahedron().triangles, std::vector<VertexId>(6, 0)};
+    SubdivisionConnectivity k = subdivisionConnectivity(base, 2);
+    for (int j = 1; j <= 2; ++j)
+        for (FaceId t = 0; t < k.faces[j - 1].size(); ++t) {
+            const Triangle& f = k.faces[j - 1][t];
+            auto mid = [&](int e) {
+                for (VertexId v = k.vertexCountAtLevel[j - 1]; v < k.vertexCountAtLevel[j]; ++v)
+                    if (std::minmax(k.parents[v][0], k.parents[v][1]) == std::minmax(f[e], f[(e + 1) % 3]))
+                        return v;
+                return kInvalidId;
+            };
+            VertexId ab = mid(0), bc = mid(1), ca = mid(2);
+            CHECK(k.faces[j][4 * t + 0] == Triangle{f[0], ab, ca});
+            CHECK(k.faces[j][4 * t + 1] == Triangle{ab, f[1], bc});
+            CHECK(k.faces[j][4 * t + 2] == Triangle{ca, bc, f[2]});
+            CHECK(k.faces[j][4 * t + 3] == Triangle{ab, bc, ca});
+            for (int i = 0; i < 4; ++i)
+                CHECK(SubdivisionConnectivity::baseFaceOf(4 * t + i, j) ==
+                      SubdivisionConnectivity::baseFaceOf(t, j - 1));
+        }
+}
