@@ -36,18 +36,24 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
     sy_ = ny_ / h;
 
     std::vector<std::uint32_t> counts(std::size_t(nx_) * ny_ + 1, 0);
-    auto forCells = [&](const ParamTriangle& t, auto&& f) {
-        double u0 = std::min({t[0].u, t[1].u, t[2].u}), u1 = std::max({t[0].u, t[1].u, t[2].u});
-        double v0 = std::min({t[0].v, t[1].v, t[2].v}), v1 = std::max({t[0].v, t[1].v, t[2].v});
-        for (int y = cellY(v0); y <= cellY(v1); ++y)
-            for (int x = cellX(u0); x <= cellX(u1); ++x) f(std::size_t(y) * nx_ + x);
+    cellBox_.resize(triangles_.size());
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i) {
+        const ParamTriangle& t = triangles_[i];
+        cellBox_[i] = {cellX(std::min({t[0].u, t[1].u, t[2].u})), cellY(std::min({t[0].v, t[1].v, t[2].v})),
+                       cellX(std::max({t[0].u, t[1].u, t[2].u})), cellY(std::max({t[0].v, t[1].v, t[2].v}))};
+    }
+    auto forCells = [&](std::uint32_t i, auto&& f) {
+        const std::array<int, 4>& b = cellBox_[i];
+        for (int y = b[1]; y <= b[3]; ++y)
+            for (int x = b[0]; x <= b[2]; ++x) f(std::size_t(y) * nx_ + x);
     };
-    for (const ParamTriangle& t : triangles_) forCells(t, [&](std::size_t c) { ++counts[c + 1]; });
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i)
+        forCells(i, [&](std::size_t c) { ++counts[c + 1]; });
     std::partial_sum(counts.begin(), counts.end(), counts.begin());
     cellStart_ = counts;
     cellItems_.resize(cellStart_.back());
     for (std::uint32_t i = 0; i < triangles_.size(); ++i)
-        forCells(triangles_[i], [&](std::size_t c) { cellItems_[counts[c]++] = i; });
+        forCells(i, [&](std::size_t c) { cellItems_[counts[c]++] = i; });
 }
 
 int ParamTriangleGrid::cellX(double u) const {
@@ -106,13 +112,17 @@ GridLocation ParamTriangleGrid::locate(ParamPoint p) const {
 std::vector<std::uint32_t> ParamTriangleGrid::candidatesInBox(ParamPoint lo, ParamPoint hi) const {
     std::vector<std::uint32_t> out;
     if (triangles_.empty()) return out;
-    for (int y = cellY(lo.v); y <= cellY(hi.v); ++y)
-        for (int x = cellX(lo.u); x <= cellX(hi.u); ++x) {
+    const int x0 = cellX(lo.u), y0 = cellY(lo.v), x1 = cellX(hi.u), y1 = cellY(hi.v);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
             std::size_t c = std::size_t(y) * nx_ + x;
-            out.insert(out.end(), cellItems_.begin() + cellStart_[c], cellItems_.begin() + cellStart_[c + 1]);
+            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+                std::uint32_t i = cellItems_[k];
+                // Reported from the first cell shared by its box and the query's only.
+                const std::array<int, 4>& b = cellBox_[i];
+                if (std::max(b[0], x0) == x && std::max(b[1], y0) == y) out.push_back(i);
+            }
         }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 

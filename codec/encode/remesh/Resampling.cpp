@@ -16,25 +16,37 @@ namespace mrmesh {
 
 namespace {
 
-using Polygon = std::vector<ParamPoint>;
+// A convex polygon from clipping a triangle by at most four half-planes: at most 7 corners.
+struct Polygon {
+    std::array<ParamPoint, 8> p;
+    int n = 0;
+    int size() const { return n; }
+    const ParamPoint& operator[](int i) const { return p[i]; }
+    void push_back(ParamPoint q) { p[n++] = q; }
+};
 
 // Keeps the part of a convex polygon where value(q) ≥ 0, value affine.
 template <class Value> Polygon clipHalfPlane(const Polygon& poly, Value&& value) {
     Polygon out;
-    const std::size_t n = poly.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    const int n = poly.size();
+    if (n == 0) return out;
+    double v[8];
+    bool allIn = true;
+    for (int i = 0; i < n; ++i) allIn &= (v[i] = value(poly[i])) >= 0;
+    if (allIn) return poly;
+    for (int i = 0; i < n && out.n < 7; ++i) {
         const ParamPoint& a = poly[i];
         const ParamPoint& b = poly[(i + 1) % n];
-        double va = value(a), vb = value(b);
+        double va = v[i], vb = v[(i + 1) % n];
         if (va >= 0) out.push_back(a);
-        if ((va >= 0) != (vb >= 0)) out.push_back(a + (va / (va - vb)) * (b - a));
+        if ((va >= 0) != (vb >= 0) && out.n < 7) out.push_back(a + (va / (va - vb)) * (b - a));
     }
     return out;
 }
 
 double polygonArea(const Polygon& poly) {
     double twice = 0;
-    for (std::size_t i = 0; i + 2 < poly.size(); ++i) twice += orient(poly[0], poly[i + 1], poly[i + 2]);
+    for (int i = 0; i + 2 < poly.size(); ++i) twice += orient(poly[0], poly[i + 1], poly[i + 2]);
     return 0.5 * twice;
 }
 
@@ -53,12 +65,13 @@ std::vector<ClippedPiece> clipMeshTo(const ParametrizationQueries& rho, std::uin
     const std::vector<FaceId>& faces = rho.facesOfBaseFace(baseFace);
     for (std::uint32_t i : grid.candidatesInBox(lo, hi)) {
         const ParamTriangle& t = grid.triangle(i);
-        Polygon poly(t.begin(), t.end());
-        for (int e = 0; e < 3 && !poly.empty(); ++e) {
+        Polygon poly;
+        for (const ParamPoint& q : t) poly.push_back(q);
+        for (int e = 0; e < 3 && poly.size() > 0; ++e) {
             ParamPoint a = tri[e], b = tri[(e + 1) % 3];
             poly = clipHalfPlane(poly, [&](ParamPoint q) { return orient(a, b, q); });
         }
-        if (poly.size() >= 3) pieces.push_back({std::move(poly), rho.areaDensity(faces[i])});
+        if (poly.size() >= 3) pieces.push_back({poly, rho.areaDensity(faces[i])});
     }
     return pieces;
 }
@@ -77,15 +90,26 @@ struct SplitSide {
     std::vector<ClippedPiece> pieces;
 };
 
-// Area on M of the p1 side of the segment apex → x, x = (1-λ) p1 + λ p2 (Δ1 or Δ3 of Figure 5).
-double nearSideArea(const SplitSide& s, double lambda) {
-    ParamPoint x = s.p1 + lambda * (s.p2 - s.p1);
-    double a = 0;
-    for (const ClippedPiece& p : s.pieces) {
-        Polygon part = clipHalfPlane(p.polygon, [&](ParamPoint q) { return s.sign * orient(s.apex, x, q); });
-        if (part.size() >= 3) a += p.density * polygonArea(part);
+// x = (1-λ) p1 + λ p2: the new knot on the side's edge.
+ParamPoint splitPoint(const SplitSide& s, double lambda) {
+    return s.p1 + lambda * (s.p2 - s.p1);
+}
+
+// Which side of the segment apex → x a piece lies on: +1 wholly on p1's side (in Δ1 or Δ3
+// of Figure 5), -1 wholly on p2's side, 0 across.
+int pieceSide(const SplitSide& s, const ClippedPiece& piece, ParamPoint x) {
+    bool near = true, far = true;
+    for (int i = 0; i < piece.polygon.size(); ++i) {
+        double v = s.sign * orient(s.apex, x, piece.polygon[i]);
+        near &= v >= 0;
+        far &= v <= 0;
     }
-    return a;
+    return near ? 1 : (far ? -1 : 0);
+}
+
+double nearSideArea(const SplitSide& s, const ClippedPiece& piece, ParamPoint x) {
+    Polygon part = clipHalfPlane(piece.polygon, [&](ParamPoint q) { return s.sign * orient(s.apex, x, q); });
+    return part.size() >= 3 ? piece.density * polygonArea(part) : 0.0;
 }
 
 Barycentric knotIn(const Remesh& r, const ParametrizationQueries& rho, VertexId v, std::uint32_t baseFace) {
@@ -123,17 +147,42 @@ double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, Vertex
     }
     if (!(total > 0)) return 0.5;
     // R(λ) grows with λ from 0 to the whole area, so R(λ) − total/2 changes sign once.
+    // Pieces wholly in R at the bracket's low end stay in R, pieces wholly outside R at its
+    // high end stay out: only those across the shrinking wedge are clipped again, so the
+    // bisection costs little more than one pass over the pieces.
+    std::vector<std::vector<const ClippedPiece*>> active(sides.size());
+    double settled = 0; // area of pieces known to be in R for every λ in the bracket
+    for (std::size_t i = 0; i < sides.size(); ++i)
+        for (const ClippedPiece& p : sides[i].pieces) active[i].push_back(&p);
+    auto prune = [&](double lo, double hi) {
+        for (std::size_t i = 0; i < sides.size(); ++i) {
+            ParamPoint xlo = splitPoint(sides[i], lo), xhi = splitPoint(sides[i], hi);
+            std::vector<const ClippedPiece*> keep;
+            for (const ClippedPiece* p : active[i]) {
+                if (pieceSide(sides[i], *p, xlo) == 1)
+                    settled += p->density * polygonArea(p->polygon);
+                else if (pieceSide(sides[i], *p, xhi) != -1)
+                    keep.push_back(p);
+            }
+            active[i] = std::move(keep);
+        }
+    };
     auto excess = [&](double lambda) {
-        double a = 0;
-        for (const SplitSide& s : sides) a += nearSideArea(s, lambda);
+        double a = settled;
+        for (std::size_t i = 0; i < sides.size(); ++i) {
+            ParamPoint x = splitPoint(sides[i], lambda);
+            for (const ClippedPiece* p : active[i]) a += nearSideArea(sides[i], *p, x);
+        }
         return a - 0.5 * total;
     };
     double lo = o.minSplit, hi = 1 - o.minSplit;
     if (excess(lo) >= 0) return lo;
     if (excess(hi) <= 0) return hi;
+    prune(lo, hi);
     for (int i = 0; i < o.bisectionSteps; ++i) {
         double mid = 0.5 * (lo + hi);
         (excess(mid) < 0 ? lo : hi) = mid;
+        prune(lo, hi);
     }
     return 0.5 * (lo + hi);
 }
