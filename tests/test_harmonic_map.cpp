@@ -11,15 +11,17 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <numeric>
 
 using namespace mrmesh;
 
 namespace {
 
-double signedArea(const Vec2& a, const Vec2& b, const Vec2& c) { return 0.5 * cross(b - a, c - a); }
+double signedArea(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return 0.5 * cross(b - a, c - a);
+}
 
 double polygonArea(const std::vector<Vec2>& poly) {
     double a = 0;
@@ -29,7 +31,8 @@ double polygonArea(const std::vector<Vec2>& poly) {
 
 // An embedding onto a convex polygon covers it exactly once: every image triangle is
 // counter-clockwise and their areas add up to the polygon's.
-void checkCoversPolygonOnce(const DiskPatch& patch, const BoundaryCondition& bc, const std::vector<Vec2>& uv) {
+void checkCoversPolygonOnce(const DiskPatch& patch, const BoundaryCondition& bc,
+                            const std::vector<Vec2>& uv) {
     double total = 0, smallest = INFINITY;
     for (const Triangle& t : patch.triangles) {
         double a = signedArea(uv[t[0]], uv[t[1]], uv[t[2]]);
@@ -57,7 +60,8 @@ double maxDisplacementFromIdentity(const DiskPatch& patch, const std::vector<Vec
 
 std::vector<VertexId> cornersAt(const DiskPatch& patch, const std::vector<double>& fractions) {
     std::vector<VertexId> corners;
-    for (double f : fractions) corners.push_back(patch.boundary[std::size_t(f * double(patch.boundary.size()))]);
+    for (double f : fractions)
+        corners.push_back(patch.boundary[std::size_t(f * double(patch.boundary.size()))]);
     return corners;
 }
 
@@ -104,7 +108,8 @@ TEST_CASE("meanValueMapOfPlanarMeshWithIdentityBoundaryIsTheIdentity") {
     // Mean-value coordinates reproduce linear functions (Floater 2003), so the fallback keeps
     // Figure 3's property too.
     const DiskPatch patch = diskPatchFromMesh(test::jitteredGrid(10, 0.2, 9));
-    const HarmonicMapResult mv = computeHarmonicMap(patch, identityBoundary(patch), {SpringWeights::MeanValue});
+    const HarmonicMapResult mv =
+        computeHarmonicMap(patch, identityBoundary(patch), {SpringWeights::MeanValue});
     CHECK(mv.embedding);
     CHECK(maxDisplacementFromIdentity(patch, mv.uv) <= 1e-10);
 }
@@ -129,7 +134,8 @@ TEST_CASE("circleBoundarySubtendsAnglesProportionalToArcLength") {
     auto arcFrom = [&](std::uint32_t i0, std::uint32_t i1) {
         double len = 0;
         for (std::uint32_t i = i0; i != i1; i = std::uint32_t((i + 1) % nb))
-            len += distance(patch.positions[patch.boundary[i]], patch.positions[patch.boundary[(i + 1) % nb]]);
+            len +=
+                distance(patch.positions[patch.boundary[i]], patch.positions[patch.boundary[(i + 1) % nb]]);
         return len;
     };
     double total = 0;
@@ -154,7 +160,8 @@ TEST_CASE("circleBoundarySubtendsAnglesProportionalToArcLength") {
 TEST_CASE("curvedPatchesMapToConsistentlyOrientedImages") {
     // Faces picked by centroid leave boundary ears (boundary vertices of degree 2, which §4
     // assumes away); as a caller would, split their chords first.
-    for (DiskPatch patch : {test::icosphereCap(), test::torusPiece(), diskPatchFromMesh(test::bumpySurface(16, 11))}) {
+    for (DiskPatch patch :
+         {test::icosphereCap(), test::torusPiece(), diskPatchFromMesh(test::bumpySurface(16, 11))}) {
         REQUIRE(patch.faceCount() > 50);
         const DiskPatch unsplit = patch;
         const bool hadChords = !splitBoundaryChords(patch).empty();
@@ -203,7 +210,8 @@ TEST_CASE("badBoundaryPolygonsAreReported") {
     }
     const std::vector<VertexId> outOfOrder{corners[0], corners[2], corners[1]};
     CHECK_THROWS_AS(circleBoundary(patch, outOfOrder), std::invalid_argument);
-    CHECK_THROWS_AS(circleBoundary(patch, std::vector<VertexId>{corners[0], corners[1]}), std::invalid_argument);
+    CHECK_THROWS_AS(circleBoundary(patch, std::vector<VertexId>{corners[0], corners[1]}),
+                    std::invalid_argument);
 }
 
 TEST_CASE("springWeightsFollowEquationOneAndFloatersFormula") {
@@ -246,7 +254,8 @@ TEST_CASE("foldingCotangentMapFallsBackToMeanValueEmbedding") {
     const std::vector<Vec2> cotUV = solver.solveWith(SpringWeights::Cotangent, bc.positions);
     REQUIRE(cotUV.size() == patch.vertexCount());
     std::size_t folded = 0;
-    for (const Triangle& t : patch.triangles) folded += signedArea(cotUV[t[0]], cotUV[t[1]], cotUV[t[2]]) <= 0;
+    for (const Triangle& t : patch.triangles)
+        folded += signedArea(cotUV[t[0]], cotUV[t[1]], cotUV[t[2]]) <= 0;
     REQUIRE(folded > 0);
 
     const HarmonicMapResult r = solver.solve(bc);
