@@ -14,6 +14,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <set>
 
 using namespace mrmesh;
 
@@ -331,6 +332,22 @@ TEST_CASE("reusedSolverGivesTheSameMapsAsTheOneCallFunction") {
             CHECK(reused.weightsUsed == once.weightsUsed);
             CHECK(reused.uv == once.uv);
         }
+}
+
+TEST_CASE("extractedBoundaryLoopFollowsTheTrianglesBoundaryHalfedges") {
+    const DiskPatch patch = test::torusPiece();
+    std::set<std::pair<VertexId, VertexId>> halfedges;
+    for (const Triangle& t : patch.triangles)
+        for (int k = 0; k < 3; ++k) halfedges.insert({t[k], t[(k + 1) % 3]});
+    const std::size_t nb = patch.boundary.size();
+    for (std::size_t i = 0; i < nb; ++i) {
+        const VertexId a = patch.boundary[i], b = patch.boundary[(i + 1) % nb];
+        CHECK(halfedges.count({a, b}) == 1);
+        CHECK(halfedges.count({b, a}) == 0);
+    }
+    const MeshTopology topo = analyzeTopology(TriangleMesh{patch.positions, patch.triangles});
+    CHECK(topo.boundaryLoops == 1);
+    CHECK(topo.eulerCharacteristic == 1);
 }
 
 TEST_CASE("nonDiskFaceSetsAreRejectedWithAReason") {

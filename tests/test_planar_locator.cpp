@@ -257,3 +257,21 @@ TEST_CASE("segmentLeavingTheTriangulationIsIncomplete") {
     CHECK_FALSE(outside.complete);
     CHECK_FALSE(outside.start.has_value());
 }
+
+TEST_CASE("segmentStartingOnAnEdgeReportsThatEdgeFirst") {
+    const MappedPatch m = identityGrid(4);
+    const SegmentTracer tracer(m.patch, m.uv);
+    // A boundary edge's midpoint, then an interior diagonal's midpoint.
+    for (const Vec2& start : {Vec2{0.125, 0.0}, Vec2{0.375, 0.375}}) {
+        const TracedSegment path = tracer.trace(start, {0.6, 0.9});
+        REQUIRE(path.complete);
+        REQUIRE(!path.crossings.empty());
+        const PathCrossing& first = path.crossings.front();
+        CHECK(first.kind == PathCrossing::Kind::Edge);
+        CHECK(first.segmentParameter == 0.0);
+        CHECK(first.edgeParameter == doctest::Approx(0.5));
+        CHECK(distance(first.uv, start) <= 1e-12);
+        for (std::size_t c = 1; c < path.crossings.size(); ++c)
+            CHECK(path.crossings[c].segmentParameter > path.crossings[c - 1].segmentParameter);
+    }
+}

@@ -32,8 +32,9 @@ class PlanarLocator {
   public:
     PlanarLocator(std::vector<Vec2> uv, std::vector<Triangle> triangles, PlanarLocatorOptions options = {});
 
-    // The face containing p, the most interior one (largest smallest barycentric) when p is on
-    // an edge or vertex; empty when p is farther than the tolerance outside every face.
+    // The face containing p; when p is on an edge or vertex, the most interior candidate (the
+    // one whose nearest edge line is farthest from p, inside). Empty when p is farther than
+    // the tolerance outside every face.
     std::optional<PlanarLocation> locate(const Vec2& p) const;
 
     double tolerance() const { return tolerance_; } // absolute, in uv units
