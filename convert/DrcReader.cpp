@@ -7,8 +7,31 @@
 #include <draco/mesh/mesh.h>
 
 #include <memory>
+#include <new>
+#include <stdexcept>
 
 namespace mrmesh {
+
+namespace {
+
+std::unique_ptr<draco::Mesh> decodeMesh(draco::DecoderBuffer& buffer, const std::string& name) {
+    draco::Decoder decoder;
+    try {
+        auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+        if (!decoded.ok()) throwParseError(name, "Draco decoder: " + decoded.status().error_msg_string());
+        std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+        if (!mesh) throwParseError(name, "Draco decoder returned no mesh");
+        return mesh;
+    } catch (const std::bad_alloc&) {
+        // Draco sizes some arrays from counts in the stream before it can check them
+        // against the data; a damaged count must not escape as a foreign exception.
+        throwParseError(name, "Draco data declares more elements than memory allows");
+    } catch (const std::length_error&) {
+        throwParseError(name, "Draco data declares more elements than memory allows");
+    }
+}
+
+} // namespace
 
 TriangleMesh decodeDracoMesh(std::span<const std::uint8_t> bytes, const std::string& name,
                              int positionUniqueId) {
@@ -23,11 +46,7 @@ TriangleMesh decodeDracoMesh(std::span<const std::uint8_t> bytes, const std::str
     if (type.value() != draco::TRIANGULAR_MESH)
         throwParseError(name, "Draco geometry is not a triangle mesh");
 
-    draco::Decoder decoder;
-    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok()) throwParseError(name, "Draco decoder: " + decoded.status().error_msg_string());
-    const std::unique_ptr<draco::Mesh>& mesh = decoded.value();
-    if (!mesh) throwParseError(name, "Draco decoder returned no mesh");
+    std::unique_ptr<draco::Mesh> mesh = decodeMesh(buffer, name);
 
     const draco::PointAttribute* position =
         positionUniqueId < 0 ? mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION)

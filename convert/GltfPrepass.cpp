@@ -55,28 +55,34 @@ void checkJsonNesting(std::span<const std::uint8_t> json, std::uint64_t fileOffs
     }
 }
 
-// Without TINYGLTF_ENABLE_DRACO (see TinyGltfImplementation.cpp) tinygltf refuses an
-// indices accessor that has no bufferView, which is how KHR_draco_mesh_compression
-// primitives store theirs. The reader takes the faces from the Draco data, so the indices
-// reference is dropped. Returns the rewritten JSON, or nothing when no change is needed or
-// the JSON does not parse (tinygltf then reports the error).
-std::optional<std::string> stripDracoIndices(std::span<const std::uint8_t> json) {
-    static constexpr std::string_view kExtension = "KHR_draco_mesh_compression";
-    std::string_view text(reinterpret_cast<const char*>(json.data()), json.size());
-    if (text.find(kExtension) == std::string_view::npos) return std::nullopt;
-
-    nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+// Two rewrites, both of parts the reader does not use:
+//  - Without TINYGLTF_ENABLE_DRACO (see TinyGltfImplementation.cpp) tinygltf refuses an
+//    indices accessor that has no bufferView, which is how KHR_draco_mesh_compression
+//    primitives store theirs. The reader takes the faces from the Draco data, so the
+//    indices reference is dropped.
+//  - "images" is dropped: textures are ignored, and tinygltf takes the address of an
+//    image's bufferView bytes without checking that they lie inside the buffer.
+// Returns the rewritten JSON, or nothing when no change is needed or the JSON does not
+// parse (tinygltf, with the same parser, then reports the error).
+std::optional<std::string> simplifyJson(std::span<const std::uint8_t> json, bool& hadImages) {
+    // Always parsed rather than searched for the key names: JSON may spell a key with
+    // \u escapes.
+    nlohmann::json doc = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return std::nullopt;
-    auto meshes = doc.find("meshes");
-    if (meshes == doc.end() || !meshes->is_array()) return std::nullopt;
     bool changed = false;
-    for (nlohmann::json& mesh : *meshes) {
-        if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-        for (nlohmann::json& primitive : mesh["primitives"]) {
-            if (!primitive.is_object() || !primitive.contains("extensions")) continue;
-            const nlohmann::json& extensions = primitive["extensions"];
-            if (extensions.is_object() && extensions.contains(kExtension) && primitive.erase("indices") > 0)
-                changed = true;
+    hadImages = doc.erase("images") > 0;
+    changed = hadImages;
+    auto meshes = doc.find("meshes");
+    if (meshes != doc.end() && meshes->is_array()) {
+        for (nlohmann::json& mesh : *meshes) {
+            auto primitives = mesh.is_object() ? mesh.find("primitives") : mesh.end();
+            if (primitives == mesh.end() || !primitives->is_array()) continue;
+            for (nlohmann::json& primitive : *primitives) {
+                auto extensions = primitive.is_object() ? primitive.find("extensions") : primitive.end();
+                if (extensions == primitive.end() || !extensions->is_object()) continue;
+                if (extensions->contains("KHR_draco_mesh_compression") && primitive.erase("indices") > 0)
+                    changed = true;
+            }
         }
     }
     if (!changed) return std::nullopt;
@@ -89,7 +95,7 @@ PreparedGltf prepareGltf(std::span<const std::uint8_t> bytes, const std::string&
     checkJsonNesting(bytes, 0, name);
     PreparedGltf prepared;
     prepared.bytes = bytes;
-    if (std::optional<std::string> json = stripDracoIndices(bytes)) {
+    if (std::optional<std::string> json = simplifyJson(bytes, prepared.hadImages)) {
         prepared.storage.assign(json->begin(), json->end());
         prepared.bytes = prepared.storage;
     }
@@ -140,7 +146,7 @@ PreparedGltf prepareGlb(std::span<const std::uint8_t> bytes, const std::string& 
     PreparedGltf prepared;
     prepared.bytes = bytes.first(length);
     prepared.ignoredTrailingBytes = size - length;
-    if (std::optional<std::string> rewritten = stripDracoIndices(json)) {
+    if (std::optional<std::string> rewritten = simplifyJson(json, prepared.hadImages)) {
         // The JSON chunk must stay a multiple of 4 bytes; spaces are JSON whitespace.
         while (rewritten->size() % 4 != 0) rewritten->push_back(' ');
         const std::uint64_t rest = length - binHeader;

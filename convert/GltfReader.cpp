@@ -514,9 +514,23 @@ std::vector<Instance> sceneInstances(const tinygltf::Model& model, const std::st
     return instances;
 }
 
+// Required extensions that change how geometry is stored cannot be ignored: the buffers
+// would be read as garbage. Extensions of materials, textures, lights etc. do not matter.
+void checkExtensions(const tinygltf::Model& model, const std::string& name, std::vector<std::string>& notes) {
+    static const char* const unsupportedGeometry[] = {"EXT_meshopt_compression", "KHR_meshopt_compression",
+                                                      "KHR_mesh_quantization"};
+    for (const std::string& ext : model.extensionsRequired)
+        for (const char* bad : unsupportedGeometry)
+            if (ext == bad) throwParseError(name, "requires the unsupported extension " + ext);
+    for (const std::string& ext : model.extensionsUsed)
+        if (ext == "EXT_mesh_gpu_instancing")
+            notes.push_back("EXT_mesh_gpu_instancing ignored: one copy per node");
+}
+
 ImportedMesh importModel(const tinygltf::Model& model, const std::string& name, const std::string& format) {
     ImportedMesh result;
     result.format = format;
+    checkExtensions(model, name, result.notes);
     std::vector<Instance> instances = sceneInstances(model, name, result.notes);
 
     std::map<std::pair<std::size_t, std::size_t>, PrimitiveGeometry> cache;
@@ -566,7 +580,6 @@ ImportedMesh importModel(const tinygltf::Model& model, const std::string& name, 
     if (!model.skins.empty() || !model.animations.empty())
         result.notes.push_back("skinning and animation ignored (bind pose with node transforms)");
     if (morphTargets) result.notes.push_back("morph targets ignored");
-    if (!model.images.empty()) result.notes.push_back("textures ignored");
     if (instances.empty()) result.notes.push_back("the scene contains no meshes");
     return result;
 }
@@ -577,7 +590,9 @@ ImportedMesh readGltf(std::span<const std::uint8_t> bytes, const std::string& na
                       const std::string& baseDir) {
     PreparedGltf prepared = prepareGltf(bytes, name);
     tinygltf::Model model = loadModel(prepared.bytes, false, name, baseDir);
-    return importModel(model, name, "gltf");
+    ImportedMesh result = importModel(model, name, "gltf");
+    if (prepared.hadImages) result.notes.push_back("textures ignored");
+    return result;
 }
 
 ImportedMesh readGlb(std::span<const std::uint8_t> bytes, const std::string& name,
@@ -585,6 +600,7 @@ ImportedMesh readGlb(std::span<const std::uint8_t> bytes, const std::string& nam
     PreparedGltf prepared = prepareGlb(bytes, name);
     tinygltf::Model model = loadModel(prepared.bytes, true, name, baseDir);
     ImportedMesh result = importModel(model, name, "glb");
+    if (prepared.hadImages) result.notes.push_back("textures ignored");
     if (prepared.ignoredTrailingBytes)
         result.notes.push_back(std::to_string(prepared.ignoredTrailingBytes) +
                                " bytes after the GLB length ignored");

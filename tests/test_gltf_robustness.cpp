@@ -347,3 +347,14 @@ TEST_CASE("drcReaderSurvivesByteFlips") {
         });
     }
 }
+
+TEST_CASE("gltfReaderRefusesRequiredGeometryCompressionItCannotDecode") {
+    nlohmann::json doc = test::cubeBuilder().build();
+    doc["extensionsUsed"] = {"EXT_meshopt_compression"};
+    doc["extensionsRequired"] = {"EXT_meshopt_compression"};
+    CHECK(gltfErrorKind(doc) == ErrorKind::Parse);
+    // Required extensions that do not touch geometry are harmless.
+    doc["extensionsUsed"] = {"KHR_materials_unlit"};
+    doc["extensionsRequired"] = {"KHR_materials_unlit"};
+    CHECK(test::readGltfJson(doc).facesRead == 12);
+}
