@@ -1,8 +1,10 @@
 #include "convert/GltfPrepass.h"
+#include "convert/MeshIO.h"
 #include "mesh/Error.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -17,6 +19,7 @@ constexpr std::uint64_t kGlbHeaderBytes = 12;
 constexpr std::uint64_t kChunkHeaderBytes = 8;
 // glTF documents nest about 6 levels; extras written by tools add a few more.
 constexpr int kMaxJsonDepth = 64;
+constexpr std::uint64_t kMaxBufferBytes = kMaxMeshFileBytes;
 
 std::uint32_t readU32(const std::uint8_t* p) {
     // GLB is little-endian like every platform mrmesh targets.
@@ -55,6 +58,32 @@ void checkJsonNesting(std::span<const std::uint8_t> json, std::uint64_t fileOffs
     }
 }
 
+// tinygltf allocates every buffer at its declared byteLength (it then insists the data has
+// exactly that size), and in a GLB copies the BIN chunk into every buffer without a uri. A
+// hostile file could thus list many buffers over one large external file or one BIN chunk
+// and multiply memory; the declared total is capped and only one buffer may use the BIN
+// chunk, as the spec demands.
+void checkBufferSizes(const nlohmann::json& doc, bool binary, const std::string& name) {
+    auto buffers = doc.find("buffers");
+    if (buffers == doc.end() || !buffers->is_array()) return;
+    std::uint64_t total = 0;
+    int binChunkUsers = 0;
+    for (const nlohmann::json& buffer : *buffers) {
+        if (!buffer.is_object()) continue;
+        auto length = buffer.find("byteLength");
+        if (length != buffer.end() && length->is_number_unsigned()) {
+            const std::uint64_t bytes = length->get<std::uint64_t>();
+            total = bytes > kMaxBufferBytes - std::min(total, kMaxBufferBytes) ? kMaxBufferBytes + 1
+                                                                               : total + bytes;
+            if (total > kMaxBufferBytes)
+                throwParseError(name,
+                                "buffers declare more than " + std::to_string(kMaxBufferBytes) + " bytes");
+        }
+        if (binary && !buffer.contains("uri") && ++binChunkUsers > 1)
+            throwParseError(name, "more than one buffer refers to the GLB BIN chunk");
+    }
+}
+
 // Two rewrites, both of parts the reader does not use:
 //  - Without TINYGLTF_ENABLE_DRACO (see TinyGltfImplementation.cpp) tinygltf refuses an
 //    indices accessor that has no bufferView, which is how KHR_draco_mesh_compression
@@ -64,11 +93,13 @@ void checkJsonNesting(std::span<const std::uint8_t> json, std::uint64_t fileOffs
 //    image's bufferView bytes without checking that they lie inside the buffer.
 // Returns the rewritten JSON, or nothing when no change is needed or the JSON does not
 // parse (tinygltf, with the same parser, then reports the error).
-std::optional<std::string> simplifyJson(std::span<const std::uint8_t> json, bool& hadImages) {
+std::optional<std::string> simplifyJson(std::span<const std::uint8_t> json, bool binary,
+                                        const std::string& name, bool& hadImages) {
     // Always parsed rather than searched for the key names: JSON may spell a key with
     // \u escapes.
     nlohmann::json doc = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return std::nullopt;
+    checkBufferSizes(doc, binary, name);
     bool changed = false;
     hadImages = doc.erase("images") > 0;
     changed = hadImages;
@@ -95,7 +126,7 @@ PreparedGltf prepareGltf(std::span<const std::uint8_t> bytes, const std::string&
     checkJsonNesting(bytes, 0, name);
     PreparedGltf prepared;
     prepared.bytes = bytes;
-    if (std::optional<std::string> json = simplifyJson(bytes, prepared.hadImages)) {
+    if (std::optional<std::string> json = simplifyJson(bytes, false, name, prepared.hadImages)) {
         prepared.storage.assign(json->begin(), json->end());
         prepared.bytes = prepared.storage;
     }
@@ -146,7 +177,7 @@ PreparedGltf prepareGlb(std::span<const std::uint8_t> bytes, const std::string& 
     PreparedGltf prepared;
     prepared.bytes = bytes.first(length);
     prepared.ignoredTrailingBytes = size - length;
-    if (std::optional<std::string> rewritten = simplifyJson(json, prepared.hadImages)) {
+    if (std::optional<std::string> rewritten = simplifyJson(json, true, name, prepared.hadImages)) {
         // The JSON chunk must stay a multiple of 4 bytes; spaces are JSON whitespace.
         while (rewritten->size() % 4 != 0) rewritten->push_back(' ');
         const std::uint64_t rest = length - binHeader;

@@ -14,6 +14,11 @@
 //    TinyGltfImplementation.cpp for why not by tinygltf).
 //  - Skins, animations and morph targets are ignored: positions are the bind pose placed by
 //    the node transforms.
+//  - POSITION must be FLOAT VEC3 (sparse substitution is applied); quantized positions and
+//    required meshopt compression are refused. The node graph must be a forest, as the
+//    spec demands.
+//  - verticesRead counts each instanced primitive's vertices as stored (Draco: its points),
+//    facesRead the triangles produced.
 #include "convert/DracoMesh.h"
 #include "convert/GltfPrepass.h"
 #include "convert/MeshIO.h"

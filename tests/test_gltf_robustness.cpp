@@ -358,3 +358,29 @@ TEST_CASE("gltfReaderRefusesRequiredGeometryCompressionItCannotDecode") {
     doc["extensionsRequired"] = {"KHR_materials_unlit"};
     CHECK(test::readGltfJson(doc).facesRead == 12);
 }
+
+TEST_CASE("gltfReaderRefusesBufferMemoryAmplification") {
+    // Many buffers over one BIN chunk would each get a copy of it.
+    std::vector<std::uint8_t> box = boxGlb();
+    if (box.empty()) return;
+    const std::uint32_t jsonLength = getU32(box, 12);
+    nlohmann::json doc = nlohmann::json::parse(box.begin() + 20, box.begin() + 20 + jsonLength);
+    doc["buffers"].push_back(doc["buffers"][0]);
+    std::string json = doc.dump();
+    while (json.size() % 4) json += ' ';
+    std::vector<std::uint8_t> glb(box.begin(), box.begin() + 12);
+    for (std::uint32_t v : {std::uint32_t(json.size()), 0x4E4F534Au}) {
+        glb.resize(glb.size() + 4);
+        putU32(glb, glb.size() - 4, v);
+    }
+    glb.insert(glb.end(), json.begin(), json.end());
+    glb.insert(glb.end(), box.begin() + 20 + jsonLength, box.end());
+    putU32(glb, 8, std::uint32_t(glb.size()));
+    CHECK(glbErrorKind(glb) == ErrorKind::Parse);
+
+    // Declared sizes beyond what any reader accepts, spread over several buffers.
+    nlohmann::json gltf = test::cubeBuilder().build();
+    for (int i = 0; i < 3; ++i)
+        gltf["buffers"].push_back({{"byteLength", kMaxMeshFileBytes / 2}, {"uri", "huge.bin"}});
+    CHECK(gltfErrorKind(gltf) == ErrorKind::Parse);
+}
