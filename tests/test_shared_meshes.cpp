@@ -130,3 +130,40 @@ TEST_CASE("checkRefusesWhatCannotBeEncoded") {
         CHECK(j["genus"].is_null());
     }
 }
+
+// glTF splits vertices at UV and normal seams: the README gives the welded counts.
+TEST_CASE("checkAgreesWithReadmeOnGltfAndDracoFiles") {
+    const Expected rows[] = {
+        {"gltf_Box.glb", 0, 8, 12, 1, 0, 0},
+        {"gltf_BoxTextured.glb", 0, 8, 12, 1, 0, 0},
+        {"gltf_Box_draco/Box.gltf", 0, 8, 12, 1, 0, 0},
+        {"gltf_Duck.glb", 0, 2108, 4212, 1, 0, 0},
+        {"gltf_Duck_draco/Duck.gltf", 0, 2108, 4212, 1, 0, 0},
+        {"gltf_Suzanne/Suzanne.gltf", 0, 2012, 3936, 3, 4, 0},
+        {"gltf_Avocado/Avocado.gltf", 0, {}, 682, 2, 1, 0},
+        {"gltf_Avocado_draco/Avocado.gltf", 0, {}, 682, 2, 1, 0},
+        // Blender's Suzanne: head and two eyes; the 4 loops are the eye holes. Two pinched
+        // vertices are split.
+        {"gltf_monkey_blender.glb", 0, {}, 968, 3, 4, 0},
+        {"gltf_Fox.glb", 0, {}, 576, 1, 0, 0},
+        {"drc_bunny_gltf.drc", 0, 34834, 69451, 1, 5, 0},
+        {"drc_cube_att.drc", 0, 8, 12, 1, 0, 0},
+        {"drc_cube_att.obj.edgebreaker.cl10.2.2.drc", 0, 8, 12, 1, 0, 0},
+        {"drc_cube_att.obj.sequential.cl3.2.2.drc", 0, 8, 12, 1, 0, 0},
+        // The README's 9 welded components; splitting its 2 pinched vertices separates one more.
+        {"drc_car.drc", 0, {}, 1744, 10, 10, 0},
+        // Same surface as draco_test_nm.obj, from the old and the new bitstream.
+        {"drc_test_nm.obj.edgebreaker.0.9.1.drc", 0, 99, 170, 1, 3, 0},
+        {"drc_test_nm.obj.edgebreaker.cl10.2.2.drc", 0, 99, 170, 1, 3, 0},
+        {"drc_test_nm.obj.sequential.0.9.1.drc", 0, 99, 170, 1, 3, 0},
+    };
+    for (const Expected& e : rows) verify(e);
+}
+
+TEST_CASE("checkRefusesDracoPointCloudAsParseError") {
+    std::string path = requireSharedMesh("drc_point_cloud_no_qp.drc");
+    if (path.empty()) return;
+    CliResult r = runCli({"check", path});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find("point cloud") != std::string::npos);
+}
