@@ -37,6 +37,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(mesh)
+add_subdirectory(codec/encode)
 add_subdirectory(convert)
 
 add_subdirectory(cli)

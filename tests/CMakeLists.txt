@@ -6,8 +6,8 @@ file(GLOB MRMESH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(mrmesh_tests ${MRMESH_TEST_SOURCES})
 target_include_directories(mrmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrmesh_tests PRIVATE mrmesh_convert mrmesh_mesh doctest::doctest
-  nlohmann_json::nlohmann_json)
+target_link_libraries(mrmesh_tests PRIVATE mrmesh_encode mrmesh_convert mrmesh_mesh doctest::doctest
+  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
 target_compile_definitions(mrmesh_tests PRIVATE
   MRMESH_SHARED_MESHES_DIR="${MRMESH_SHARED_MESHES}"
   MRMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

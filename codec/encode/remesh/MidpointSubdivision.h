@@ -1,0 +1,43 @@
+// Exact 4-to-1 midpoint split of every face (the split of Eck et al. Figure 1, applied to M
+// itself with no smoothing): the surface is unchanged, only its triangulation is finer. Used
+// before the Voronoi-like tiling (§5.1) when M is too coarse to carry enough disk-shaped
+// tiles: a tile is a set of faces, so a tetrahedron cannot hold the four tiles its base
+// complex needs, and a few faces per tile give the site selection no room to repair.
+//
+// When to refine (refinementLevelsForTiling): while some component has fewer than
+// facesPerTile faces per tile it must at least have, where that minimum is the smallest
+// triangulation of the component's type: 4 vertices for a sphere, ceil((7 + sqrt(1 + 48 g)) / 2)
+// (Heawood) for genus g, plus 3 per boundary loop. Also refine once more after a failed
+// site selection (RefinedTiling.h).
+#pragma once
+
+#include "mesh/TriangleMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mrmesh {
+
+struct SubdividedMesh {
+    TriangleMesh mesh;
+    // The face of the input that each new face lies in (new faces 4f..4f+3 come from face f).
+    std::vector<FaceId> originalFace;
+};
+
+// The original vertices keep their ids; each edge's midpoint is appended once, in order of
+// first use by the faces. Orientation is kept. Works on any triangle mesh (edges are matched
+// by their two vertex ids), so non-manifold input stays as non-manifold as it was.
+SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh);
+
+struct RefinementRule {
+    std::uint32_t facesPerTile = 16;
+    std::uint32_t maxLevels = 4; // each level multiplies the face count by 4
+};
+
+// The smallest number of tiles a component of this topology can be tiled with (see above).
+std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundaryLoops);
+
+// How many midpoint subdivisions the rule asks for (0 when the mesh is fine enough).
+std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule = {});
+
+} // namespace mrmesh
