@@ -31,7 +31,8 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh);
 
 struct RefinementRule {
     std::uint32_t facesPerTile = 16;
-    std::uint32_t maxLevels = 4; // each level multiplies the face count by 4
+    std::uint32_t maxLevels = 4;   // for coarse inputs; each level multiplies the face count by 4
+    std::uint32_t retryLevels = 1; // further levels tried after failed site selections
 };
 
 // The smallest number of tiles a component of this topology can be tiled with (see above).

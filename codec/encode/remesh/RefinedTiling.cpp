@@ -32,7 +32,7 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
         HalfedgeMesh he(r.mesh);
         r.tiling = selectVoronoiTiles(he, r.mesh.positions, options);
         if (r.tiling.satisfied) return r;
-        if (r.levels >= rule.maxLevels) break;
+        if (r.levels >= wanted + rule.retryLevels) break;
         refineOnce(r);
     }
     r.useOriginalAsBase = true;

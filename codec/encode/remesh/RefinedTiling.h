@@ -18,7 +18,7 @@ struct RefinedTiling {
 };
 
 // Refines by refinementLevelsForTiling, then tiles; after a failure refines once more and
-// retries while rule.maxLevels allows. Throws Error(Mesh) for a non-manifold input.
+// retries, up to rule.retryLevels times. Throws Error(Mesh) for a non-manifold input.
 RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
                                  const RefinementRule& rule = {});
 

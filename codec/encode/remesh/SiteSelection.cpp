@@ -6,9 +6,8 @@
 #include "codec/encode/remesh/VoronoiTiles.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace mrmesh {
@@ -24,9 +23,11 @@ namespace {
 class SiteSelector {
   public:
     SiteSelector(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions, const VoronoiOptions& options)
-        : mesh_(mesh), positions_(positions), options_(options), graph_(mesh, positions), voronoi_(graph_),
+        : mesh_(mesh), positions_(positions), options_(options), graph_(mesh, positions),
           loops_(mesh.boundaryLoops()) {
         const std::uint32_t nf = mesh.faceCount();
+        voronoi_.emplace(graph_);
+        banned_.assign(mesh.faceCount(), false);
         maxSites_ = options.maxSites == 0 ? nf : std::min(options.maxSites, nf);
         faceOnBoundaryEdge_.assign(nf, false);
         faceOnBoundaryVertex_.assign(nf, false);
@@ -46,8 +47,10 @@ class SiteSelector {
     HalfedgeId previousBoundaryHalfedge(HalfedgeId h) const;
     double fanPathCost(VertexId v, FaceId from, FaceId to) const;
     bool touches(VertexId v, std::uint32_t t, FaceId except) const;
+    void removeSite(FaceId f);
+    bool available(FaceId f) const { return !voronoi_->isSite(f) && !banned_[f]; }
     void addSite(FaceId f) {
-        voronoi_.addSite(f);
+        voronoi_->addSite(f);
         siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
     }
     FaceId farthestAround(VertexId v, std::uint32_t tile) const;
@@ -66,14 +69,15 @@ class SiteSelector {
     bool nearSite(FaceId f) const {
         bool near = false;
         for (VertexId v : mesh_.triangles()[f])
-            mesh_.forEachOutgoing(v, [&](HalfedgeId h) { near |= voronoi_.isSite(HalfedgeMesh::face(h)); });
+            mesh_.forEachOutgoing(v, [&](HalfedgeId h) { near |= voronoi_->isSite(HalfedgeMesh::face(h)); });
         return near;
     }
     FaceId middleOfCut(const TileCut& cut) const;
     FaceId repairFace(const TileViolation& v, const CutStructure& cs) const;
+    FaceId removalFor(const TileViolation& v, const CutStructure& cs) const;
     void computeFarthest();
     std::uint32_t countShortCuts(const TileTopology& topo, const CutStructure& cs) const {
-        DualConditionInputs in{mesh_,  voronoi_.tileOfFace(),    voronoi_.siteFaces(), topo, cs,
+        DualConditionInputs in{mesh_,  voronoi_->tileOfFace(),   voronoi_->siteFaces(), topo, cs,
                                loops_, options_.shortCutFraction};
         std::vector<TileViolation> v = findDualViolations(in);
         return std::uint32_t(std::count_if(v.begin(), v.end(), [](const TileViolation& x) {
@@ -86,20 +90,36 @@ class SiteSelector {
     const std::vector<Vec3>& positions_;
     const VoronoiOptions& options_;
     DualGraph graph_;
-    IncrementalVoronoi voronoi_;
+    std::optional<IncrementalVoronoi> voronoi_;
+    std::vector<bool> banned_; // faces whose site was removed: never a site again
+    std::uint64_t settledBefore_ = 0;
     std::vector<std::vector<HalfedgeId>> loops_;
     std::uint32_t maxSites_ = 0;
     std::vector<bool> faceOnBoundaryEdge_, faceOnBoundaryVertex_;
     std::vector<bool> siteOnBoundary_; // per tile
     std::vector<FaceId> farthestInTile_, farthestInComponent_;
+    std::vector<std::uint32_t> tileSize_;
     std::vector<bool> blockedVertex_;
     bool lastRefusalWasBoundary_ = false;
     SiteCounters counters_;
+    std::uint32_t removed_ = 0;
 };
+
+void SiteSelector::removeSite(FaceId f) {
+    // Sites are only ever added incrementally; a removal (a tile that no added site can repair)
+    // is rare and rebuilds the diagram from the remaining sites, which the next growth settles.
+    std::vector<FaceId> sites = voronoi_->siteFaces();
+    std::erase(sites, f);
+    banned_[f] = true;
+    settledBefore_ += voronoi_->settleCount();
+    voronoi_.emplace(graph_);
+    siteOnBoundary_.clear();
+    for (FaceId s : sites) addSite(s);
+}
 
 bool SiteSelector::touches(VertexId v, std::uint32_t t, FaceId except) const {
     bool found = false;
-    const auto& tiles = voronoi_.tileOfFace();
+    const auto& tiles = voronoi_->tileOfFace();
     mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
         FaceId g = HalfedgeMesh::face(h);
         if (g != except && tiles[g] == t) found = true;
@@ -110,7 +130,7 @@ bool SiteSelector::touches(VertexId v, std::uint32_t t, FaceId except) const {
 IncrementalVoronoi::Join SiteSelector::canJoin(FaceId f, std::uint32_t t) {
     using Join = IncrementalVoronoi::Join;
     // Past the budget no face may become a site; the final checks then report the failure.
-    if (voronoi_.tileCount() >= maxSites_) return Join::Accept;
+    if (voronoi_->tileCount() >= maxSites_ || banned_[f]) return Join::Accept;
     // An interior tile reached the boundary. The new boundary site is chosen once the rest has
     // grown: a nearby boundary site may take this face by then, and otherwise the choice can
     // see which boundary neighbours the new tile would get (resolveBoundaryContact).
@@ -120,7 +140,7 @@ IncrementalVoronoi::Join SiteSelector::canJoin(FaceId f, std::uint32_t t) {
     }
     lastRefusalWasBoundary_ = false;
     // A disk stays a disk when the new face meets it in one arc of one or two edges of the face.
-    const auto& tiles = voronoi_.tileOfFace();
+    const auto& tiles = voronoi_->tileOfFace();
     int shared = 0, sharedCorner = 0;
     for (int k = 0; k < 3; ++k) {
         HalfedgeId o = mesh_.opposite(HalfedgeMesh::faceHalfedge(f, k));
@@ -170,32 +190,33 @@ FaceId SiteSelector::resolveBoundaryContact(FaceId f, std::uint32_t) const {
             ++boundaryEdges;
             h = HalfedgeMesh::faceHalfedge(f, k);
         }
-    if (boundaryEdges != 1) return f;
+    const FaceId self = banned_[f] ? kInvalidId : f; // a banned face joins the interior tile
+    if (boundaryEdges != 1) return self;
     FaceId best = kInvalidId;
     for (int side = 0; side < 2; ++side) {
         HalfedgeId g = side == 0 ? previousBoundaryHalfedge(h) : mesh_.nextBoundaryHalfedge(h);
         FaceId q = HalfedgeMesh::face(g);
         VertexId shared = side == 0 ? mesh_.from(h) : mesh_.to(h);
-        if (q == f || voronoi_.tileOfFace()[q] == kInvalidId) return f;
-        if (!voronoi_.isSite(q) && fanPathCost(shared, f, q) < voronoi_.distance(q))
-            return f; // f's tile takes q
-        if (!voronoi_.isSite(q) && (best == kInvalidId || voronoi_.distance(q) > voronoi_.distance(best)))
+        if (q == f || voronoi_->tileOfFace()[q] == kInvalidId) return self;
+        if (available(q) && fanPathCost(shared, f, q) < voronoi_->distance(q))
+            return self; // f's tile takes q
+        if (available(q) && (best == kInvalidId || voronoi_->distance(q) > voronoi_->distance(best)))
             best = q;
     }
-    return best == kInvalidId ? f : best;
+    return best == kInvalidId ? self : best;
 }
 
 FaceId SiteSelector::farthestAround(VertexId v, std::uint32_t tile) const {
     FaceId best = kInvalidId;
     bool bestNearSite = true;
-    const auto& tiles = voronoi_.tileOfFace();
+    const auto& tiles = voronoi_->tileOfFace();
     mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
         FaceId g = HalfedgeMesh::face(h);
-        if (voronoi_.isSite(g) || (tile != kInvalidId && tiles[g] != tile)) return;
+        if (!available(g) || (tile != kInvalidId && tiles[g] != tile)) return;
         bool near = nearSite(g);
         // Faces away from other sites first, then the farthest from its own site.
         if (best == kInvalidId || (bestNearSite && !near) ||
-            (near == bestNearSite && voronoi_.distance(g) > voronoi_.distance(best))) {
+            (near == bestNearSite && voronoi_->distance(g) > voronoi_->distance(best))) {
             best = g;
             bestNearSite = near;
         }
@@ -219,23 +240,25 @@ FaceId SiteSelector::middleOfCut(const TileCut& cut) const {
     });
     for (std::size_t i : order) {
         HalfedgeId h = cut.halfedges[i];
-        if (!voronoi_.isSite(HalfedgeMesh::face(h))) return HalfedgeMesh::face(h);
+        if (available(HalfedgeMesh::face(h))) return HalfedgeMesh::face(h);
         HalfedgeId o = mesh_.opposite(h);
-        if (o != kInvalidId && !voronoi_.isSite(HalfedgeMesh::face(o))) return HalfedgeMesh::face(o);
+        if (o != kInvalidId && available(HalfedgeMesh::face(o))) return HalfedgeMesh::face(o);
     }
     return kInvalidId;
 }
 
 void SiteSelector::computeFarthest() {
-    const auto& tiles = voronoi_.tileOfFace();
+    const auto& tiles = voronoi_->tileOfFace();
     const auto& comp = mesh_.faceComponents();
-    farthestInTile_.assign(voronoi_.tileCount(), kInvalidId);
+    farthestInTile_.assign(voronoi_->tileCount(), kInvalidId);
+    tileSize_.assign(voronoi_->tileCount(), 0);
+    for (FaceId f = 0; f < mesh_.faceCount(); ++f) ++tileSize_[tiles[f]];
     farthestInComponent_.assign(mesh_.componentCount(), kInvalidId);
     auto better = [&](FaceId f, FaceId best) {
-        return best == kInvalidId || voronoi_.distance(f) > voronoi_.distance(best);
+        return best == kInvalidId || voronoi_->distance(f) > voronoi_->distance(best);
     };
     for (FaceId f = 0; f < mesh_.faceCount(); ++f) {
-        if (voronoi_.isSite(f)) continue;
+        if (!available(f)) continue;
         if (better(f, farthestInTile_[tiles[f]])) farthestInTile_[tiles[f]] = f;
         if (better(f, farthestInComponent_[comp[f]])) farthestInComponent_[comp[f]] = f;
     }
@@ -257,7 +280,7 @@ FaceId SiteSelector::repairFace(const TileViolation& v, const CutStructure& cs) 
                     std::size_t i = (k % 2 == 0) ? n / 2 + k / 2 : n / 2 - 1 - k / 2;
                     if (i >= n) continue;
                     FaceId f = HalfedgeMesh::face(cut.halfedges[i]);
-                    if (!voronoi_.isSite(f)) return f;
+                    if (available(f)) return f;
                 }
             }
         return kInvalidId;
@@ -273,7 +296,7 @@ FaceId SiteSelector::repairFace(const TileViolation& v, const CutStructure& cs) 
         FaceId best = kInvalidId;
         for (HalfedgeId h : loops_[v.index]) {
             FaceId f = HalfedgeMesh::face(h);
-            if (!voronoi_.isSite(f) && (best == kInvalidId || voronoi_.distance(f) > voronoi_.distance(best)))
+            if (available(f) && (best == kInvalidId || voronoi_->distance(f) > voronoi_->distance(best)))
                 best = f;
         }
         return best;
@@ -284,17 +307,48 @@ FaceId SiteSelector::repairFace(const TileViolation& v, const CutStructure& cs) 
     return kInvalidId;
 }
 
+FaceId SiteSelector::removalFor(const TileViolation& v, const CutStructure& cs) const {
+    // The tile in the way: the violating tile itself (for a boundary tile, its only boundary
+    // edge is its site's own, which no later site can lengthen), the smaller tile of a cut, or
+    // the smallest tile whose site touches the vertex.
+    auto siteOf = [&](std::uint32_t t) {
+        return t < voronoi_->tileCount() ? voronoi_->siteFaces()[t] : kInvalidId;
+    };
+    if (v.tile != kInvalidId && v.cut == kInvalidId) return siteOf(v.tile);
+    if (v.cut != kInvalidId) {
+        const TileCut& c = cs.cuts[v.cut];
+        if (c.tileB == kOutsideTile || tileSize_[c.tileA] <= tileSize_[c.tileB]) return siteOf(c.tileA);
+        return siteOf(c.tileB);
+    }
+    if (v.vertex != kInvalidId) {
+        FaceId best = kInvalidId;
+        std::uint32_t bestSize = 0;
+        mesh_.forEachOutgoing(v.vertex, [&](HalfedgeId h) {
+            FaceId g = HalfedgeMesh::face(h);
+            if (!voronoi_->isSite(g) || banned_[g]) return;
+            std::uint32_t size = tileSize_[voronoi_->tileOfSite(g)];
+            if (best == kInvalidId || size < bestSize) {
+                best = g;
+                bestSize = size;
+            }
+        });
+        return best;
+    }
+    return kInvalidId;
+}
+
 void SiteSelector::fillResult(VoronoiTiling& r, const TileTopology* topo, const CutStructure* cs) {
-    const std::uint32_t nt = voronoi_.tileCount();
-    r.tileOfFace = voronoi_.tileOfFace();
-    r.siteFace = voronoi_.siteFaces();
+    const std::uint32_t nt = voronoi_->tileCount();
+    r.tileOfFace = voronoi_->tileOfFace();
+    r.siteFace = voronoi_->siteFaces();
     r.distance.resize(mesh_.faceCount());
-    for (FaceId f = 0; f < mesh_.faceCount(); ++f) r.distance[f] = voronoi_.distance(f);
+    for (FaceId f = 0; f < mesh_.faceCount(); ++f) r.distance[f] = voronoi_->distance(f);
     r.componentOfTile.resize(nt);
     for (std::uint32_t t = 0; t < nt; ++t) r.componentOfTile[t] = mesh_.faceComponents()[r.siteFace[t]];
     r.boundarySiteVertex.assign(nt, kInvalidId);
     r.sitesAdded = counters_;
-    r.settledFaces = voronoi_.settleCount();
+    r.settledFaces = settledBefore_ + voronoi_->settleCount();
+    r.sitesRemoved = removed_;
     if (!cs) return;
     r.cuts = cs->cuts;
     r.tileCuts = cs->tileCuts;
@@ -337,23 +391,20 @@ VoronoiTiling SiteSelector::run() {
         return result;
     };
 
-    // Every round adds at least one site, and sites are faces: at most nf rounds.
-    for (std::uint32_t round = 0; round <= nf; ++round) {
+    // Every round adds a site or removes one for good (then banned): at most 2 nf rounds.
+    for (std::uint32_t round = 0; round <= 2 * nf; ++round) {
         result.rounds = round + 1;
-        voronoi_.grow([&](FaceId f, std::uint32_t t) { return canJoin(f, t); },
-                      [&](FaceId f, std::uint32_t t) {
-                          lastRefusalWasBoundary_ = true;
-                          return resolveBoundaryContact(f, t);
-                      },
-                      [&](FaceId f) {
-                          siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
-                          if (getenv("VDEBUG"))
-                              fprintf(stderr, "growth site f%u boundary %d round %u\n", f,
-                                      int(lastRefusalWasBoundary_), round);
-                          ++(lastRefusalWasBoundary_ ? counters_.growthBoundary : counters_.growthDisk);
-                      });
-        const std::uint32_t nt = voronoi_.tileCount();
-        TileTopology topo = analyzeTileTopology(mesh_, voronoi_.tileOfFace(), nt);
+        voronoi_->grow([&](FaceId f, std::uint32_t t) { return canJoin(f, t); },
+                       [&](FaceId f, std::uint32_t t) {
+                           lastRefusalWasBoundary_ = true;
+                           return resolveBoundaryContact(f, t);
+                       },
+                       [&](FaceId f) {
+                           siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
+                           ++(lastRefusalWasBoundary_ ? counters_.growthBoundary : counters_.growthDisk);
+                       });
+        const std::uint32_t nt = voronoi_->tileCount();
+        TileTopology topo = analyzeTileTopology(mesh_, voronoi_->tileOfFace(), nt);
         computeFarthest();
 
         std::vector<TileViolation> violations;
@@ -361,12 +412,12 @@ VoronoiTiling SiteSelector::run() {
             if (!topo.isDisk(t)) violations.push_back({TileViolationKind::NotDisk, t, topo.pinchVertex[t]});
         CutStructure cs;
         if (violations.empty()) {
-            cs = buildCutStructure(mesh_, positions_, voronoi_.tileOfFace(), nt, topo);
+            cs = buildCutStructure(mesh_, positions_, voronoi_->tileOfFace(), nt, topo);
             for (std::uint32_t t : cs.closedCutTiles) violations.push_back({TileViolationKind::ClosedCut, t});
         }
         // The cut-based conditions only mean something once tiles are disks with cornered cuts.
         if (violations.empty()) {
-            DualConditionInputs in{mesh_,  voronoi_.tileOfFace(),    voronoi_.siteFaces(), topo, cs,
+            DualConditionInputs in{mesh_,  voronoi_->tileOfFace(),   voronoi_->siteFaces(), topo, cs,
                                    loops_, options_.shortCutFraction};
             violations = findDualViolations(in);
         }
@@ -399,57 +450,47 @@ VoronoiTiling SiteSelector::run() {
         std::vector<bool> tileRepaired(nt, false);
         blockedVertex_.assign(mesh_.vertexCount(), false);
         std::uint32_t added = 0;
+        bool removedThisRound = false;
         for (const TileViolation& v : violations) {
             FaceId f = v.kind == TileViolationKind::NotDisk && v.vertex != kInvalidId
                            ? farthestAround(v.vertex, v.tile)
                            : repairFace(v, cs);
             if (f == kInvalidId && v.kind == TileViolationKind::NotDisk) f = farthestInTile_[v.tile];
             if (f == kInvalidId) {
-                if (getenv("VDEBUG")) {
-                    fprintf(stderr, "fail kind %d tile %u vertex %u round %u\n", int(v.kind), v.tile,
-                            v.vertex, round);
-                    if (v.tile != kInvalidId) {
-                        fprintf(stderr, " site %u faces %u\n", voronoi_.siteFaces()[v.tile],
-                                topo.faces[v.tile]);
-                        for (std::uint32_t c : cs.tileCuts[v.tile])
-                            fprintf(stderr, "  cut %u-%u len %zu\n", cs.cuts[c].tileA, cs.cuts[c].tileB,
-                                    cs.cuts[c].halfedges.size());
-                    }
-                    if (v.vertex != kInvalidId) {
-                        std::vector<std::uint32_t> fans;
-                        tileFansAroundVertex(mesh_, voronoi_.tileOfFace(), v.vertex, fans);
-                        fprintf(stderr, " boundary %d fans:", int(mesh_.isBoundaryVertex(v.vertex)));
-                        for (auto x : fans) fprintf(stderr, " %u", x);
-                        mesh_.forEachOutgoing(v.vertex, [&](HalfedgeId h) {
-                            fprintf(stderr, " [f%u t%u s%d]", HalfedgeMesh::face(h),
-                                    voronoi_.tileOfFace()[HalfedgeMesh::face(h)],
-                                    int(voronoi_.isSite(HalfedgeMesh::face(h))));
-                        });
-                        fprintf(stderr, "\n");
-                    }
+                // No new site can repair it: remove the site that is in the way, once per face.
+                FaceId victim = removalFor(v, cs);
+                // Every component keeps a site, so every face stays reachable.
+                if (victim != kInvalidId) {
+                    std::uint32_t c = mesh_.faceComponents()[victim], sitesInComponent = 0;
+                    for (FaceId sf : voronoi_->siteFaces())
+                        sitesInComponent += mesh_.faceComponents()[sf] == c;
+                    if (sitesInComponent < 2) victim = kInvalidId;
+                }
+                if (victim != kInvalidId) {
+                    removeSite(victim);
+                    ++removed_;
+                    removedThisRound = true;
+                    break;
                 }
                 return fail(std::string(tileViolationName(v.kind)) +
                                 ": every candidate face is already a site",
                             &topo, nullptr);
             }
-            std::uint32_t t = voronoi_.tileOfFace()[f];
+            std::uint32_t t = voronoi_->tileOfFace()[f];
             // Repairs of one round near each other would each make a tiny tile around the same
             // spot (and could surround a vertex with sites); the later ones wait for the next
             // round, when the earlier repair may have fixed them.
             if (tileRepaired[t] || isBlocked(f)) continue;
             block(f);
-            if (voronoi_.tileCount() >= maxSites_)
+            if (voronoi_->tileCount() >= maxSites_)
                 return fail(std::string(tileViolationName(v.kind)) + ": site budget exhausted", &topo,
                             nullptr);
             tileRepaired[t] = true;
             addSite(f);
-            if (getenv("VDEBUG"))
-                fprintf(stderr, "repair site f%u kind %d round %u tile %u vertex %u\n", f, int(v.kind), round,
-                        v.tile, v.vertex);
             ++counters_.repairs[std::size_t(v.kind)];
             ++added;
         }
-        if (added == 0) return fail("no repair possible", &topo, nullptr);
+        if (added == 0 && !removedThisRound) return fail("no repair possible", &topo, nullptr);
     }
     return fail("site selection did not converge", nullptr, nullptr);
 }

@@ -4,12 +4,18 @@
 //
 // Per connected component the loop starts from one pseudo-random site face (seeded, so runs
 // are reproducible). During growth a face joins a tile only if the tile stays a disk (its
-// intersection with the tile is one arc of one or two edges) and, when the face has a
-// boundary edge, only if the tile's site is on the boundary; otherwise the face becomes a new
-// site. After growth the tiles are checked globally (reassignments to new sites can break
-// tiles that were disks) and then against conditions (2), (3), the boundary-site rule, the
-// short-cut rule and the simplicial-dual conditions listed in TileConditions.h; each violation
-// adds a site (at most one per tile and round) and growth resumes incrementally.
+// intersection with the tile is one arc of one or two edges), else it becomes a new site. A
+// face with a boundary edge reached by an interior tile is deferred until nothing else can
+// grow; it then becomes a boundary site, or a boundary neighbour does when the new tile could
+// own no other boundary edge (its v_k would have to be a corner). After growth the tiles are
+// checked globally (reassignments to new sites can break tiles that were disks) and then
+// against conditions (2), (3), the boundary-site rule and the simplicial-dual conditions of
+// TileConditions.h; once those hold, the short-cut rule. Each violation
+// adds a site (at most one per tile and round) and growth resumes incrementally. When no new
+// site can repair a violation (a boundary tile whose only boundary edge is its site's, or a
+// vertex surrounded by sites), the site in the way is removed and the diagram rebuilt from the
+// remaining sites. A removed face never becomes a site again, so removals are bounded by the
+// face count.
 //
 // Failure: when a repair has no non-site face left to use, or the site budget is spent, the
 // result has satisfied = false and a reason. The caller's fallback (the paper's, extended):
@@ -60,6 +66,7 @@ struct VoronoiTiling {
     // Tiles left with adjacent short cuts: their repair would have put a site next to another
     // site. The short-cut rule is about the base triangles' shape, not the tiling's validity.
     std::uint32_t shortCutsLeft = 0;
+    std::uint32_t sitesRemoved = 0; // sites in the way of every repair, removed
     std::uint32_t rounds = 0;       // growth + check rounds of the outer loop
     std::uint64_t settledFaces = 0; // Dijkstra settlements, re-settlements included
     bool satisfied = false;

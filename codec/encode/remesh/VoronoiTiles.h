@@ -35,7 +35,8 @@ class IncrementalVoronoi {
     // before a non-site face is settled into a tile. Deferred faces are taken smallest key first
     // when the queue runs dry: resolveDeferred(face, tile) returns the face to make a site, the
     // deferred face itself or another one (the face is then re-examined, and made a site itself
-    // if it is deferred again). onNewSite(face) reports every site added by growth.
+    // if it is deferred again), or kInvalidId to settle it into the tile after all.
+    // onNewSite(face) reports every site added by growth.
     template <class CanJoin, class ResolveDeferred, class OnNewSite>
     void grow(CanJoin&& canJoin, ResolveDeferred&& resolveDeferred, OnNewSite&& onNewSite);
     void grow() {
@@ -106,8 +107,15 @@ void IncrementalVoronoi::grow(CanJoin&& canJoin, ResolveDeferred&& resolveDeferr
             if (deferred_.empty()) return;
             Entry e = deferred_.top();
             deferred_.pop();
-            FaceId s = resolveDeferred(e.face, tileOfSite_[e.key.site]);
-            if (s == kInvalidId || isSite(s)) s = e.face;
+            const std::uint32_t t = tileOfSite_[e.key.site];
+            FaceId s = resolveDeferred(e.face, t);
+            if (s != kInvalidId && isSite(s)) s = e.face;
+            if (s == kInvalidId) { // settle it where it is after all
+                tile_[e.face] = t;
+                ++settleCount_;
+                relaxFrom(e.face);
+                continue;
+            }
             addSite(s);
             onNewSite(s);
             if (s != e.face) {

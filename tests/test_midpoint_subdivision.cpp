@@ -1,0 +1,90 @@
+// Exact midpoint 4-to-1 subdivision for coarse inputs of the §5.1 tiling.
+#include "codec/encode/remesh/MidpointSubdivision.h"
+#include "mesh/HalfedgeMesh.h"
+#include "mesh/Topology.h"
+#include "support/Shapes.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+using namespace mrmesh;
+
+namespace {
+
+double area(const TriangleMesh& m, const Triangle& t) {
+    return 0.5 * norm(cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+}
+
+// Largest distance of p from the triangle's plane and barycentric coordinates of p (in the plane).
+void barycentric(const TriangleMesh& m, const Triangle& t, const Vec3& p, double& offPlane, Vec3& bary) {
+    Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+    Vec3 n = cross(b - a, c - a);
+    double n2 = dot(n, n);
+    offPlane = std::abs(dot(p - a, n)) / std::sqrt(n2);
+    bary = {dot(cross(c - b, p - b), n) / n2, dot(cross(a - c, p - c), n) / n2,
+            dot(cross(b - a, p - a), n) / n2};
+}
+
+void checkExactRefinement(const TriangleMesh& m) {
+    SubdividedMesh s = subdivideMidpoint(m);
+    REQUIRE(s.mesh.triangles.size() == 4 * m.triangles.size());
+    REQUIRE(s.originalFace.size() == s.mesh.triangles.size());
+    const double scale = surfaceBoundingBox(m).diagonal();
+    for (VertexId v = 0; v < m.positions.size(); ++v) CHECK(s.mesh.positions[v] == m.positions[v]);
+    std::vector<double> childArea(m.triangles.size(), 0.0);
+    for (FaceId f = 0; f < s.mesh.triangles.size(); ++f) {
+        const Triangle& parent = m.triangles[s.originalFace[f]];
+        for (VertexId v : s.mesh.triangles[f]) {
+            double off;
+            Vec3 bary;
+            barycentric(m, parent, s.mesh.positions[v], off, bary);
+            CHECK(off <= 1e-12 * scale);
+            for (int k = 0; k < 3; ++k) CHECK(bary[k] >= -1e-12);
+        }
+        childArea[s.originalFace[f]] += area(s.mesh, s.mesh.triangles[f]);
+    }
+    for (FaceId f = 0; f < m.triangles.size(); ++f)
+        CHECK(std::abs(childArea[f] - area(m, m.triangles[f])) <=
+              1e-12 * std::max(1.0, area(m, m.triangles[f])));
+    MeshTopology before = analyzeTopology(m), after = analyzeTopology(s.mesh);
+    CHECK(after.eulerCharacteristic == before.eulerCharacteristic);
+    CHECK(after.boundaryLoops == before.boundaryLoops);
+    CHECK(after.components.size() == before.components.size());
+    CHECK(after.genus == before.genus);
+    CHECK(after.manifold());
+    CHECK(after.orientable);
+    // Orientation kept: the halfedge structure accepts it.
+    CHECK_NOTHROW(HalfedgeMesh{s.mesh});
+}
+
+} // namespace
+
+TEST_CASE("midpointSubdivisionKeepsTheSurfaceAndTopology") {
+    checkExactRefinement(test::tetrahedron());
+    checkExactRefinement(test::cube());
+    checkExactRefinement(test::torus(8, 6));
+    checkExactRefinement(test::disk(3, 8));
+    checkExactRefinement(test::twoComponents());
+}
+
+TEST_CASE("midpointSubdivisionSharesEachEdgeMidpoint") {
+    TriangleMesh m = test::icosphere(1);
+    SubdividedMesh s = subdivideMidpoint(m);
+    MeshTopology t = analyzeTopology(m);
+    CHECK(s.mesh.positions.size() == m.positions.size() + t.edges);
+}
+
+TEST_CASE("refinementRuleAsksForLevelsOnlyForCoarseMeshes") {
+    CHECK(refinementLevelsForTiling(test::tetrahedron()) > 0);
+    CHECK(refinementLevelsForTiling(test::twoComponents()) > 0);
+    CHECK(refinementLevelsForTiling(test::icosphere(3)) == 0);
+    CHECK(minimumTilesForTopology(0, 0) == 4);
+    CHECK(minimumTilesForTopology(1, 0) == 7);
+    CHECK(minimumTilesForTopology(0, 1) > minimumTilesForTopology(0, 0));
+    // After refining by the rule's levels, the rule asks for nothing more.
+    TriangleMesh m = test::tetrahedron();
+    std::uint32_t levels = refinementLevelsForTiling(m);
+    for (std::uint32_t i = 0; i < levels; ++i) m = subdivideMidpoint(m).mesh;
+    CHECK(refinementLevelsForTiling(m) == 0);
+}
