@@ -10,7 +10,6 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libdraco-dev draco
   libtinygltf-dev nlohmann-json3-dev libstb-dev
-  libtinyobjloader-dev
   libcli11-dev
   doctest-dev
   clang libclang-rt-14-dev
