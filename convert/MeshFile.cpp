@@ -79,6 +79,18 @@ ImportedMesh readMeshFile(const std::string& path) {
     throw Error(ErrorKind::Usage, path + ": unknown mesh file extension");
 }
 
+void writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) throwIoError(path, std::string("cannot create: ") + std::strerror(errno));
+    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    int writeErrno = errno;
+    if (std::fclose(f) != 0 && ok) {
+        ok = false;
+        writeErrno = errno;
+    }
+    if (!ok) throwIoError(path, std::string("write failed: ") + std::strerror(writeErrno));
+}
+
 void writeMeshFile(const std::string& path, const TriangleMesh& mesh) {
     MeshFileFormat format = meshFormatFromPath(path);
     std::vector<std::uint8_t> bytes;
@@ -95,15 +107,7 @@ void writeMeshFile(const std::string& path, const TriangleMesh& mesh) {
     default:
         throw Error(ErrorKind::Usage, path + ": cannot write this format (expected .obj .ply .off)");
     }
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) throwIoError(path, std::string("cannot create: ") + std::strerror(errno));
-    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    int writeErrno = errno;
-    if (std::fclose(f) != 0 && ok) {
-        ok = false;
-        writeErrno = errno;
-    }
-    if (!ok) throwIoError(path, std::string("write failed: ") + std::strerror(writeErrno));
+    writeFileBytes(path, bytes);
 }
 
 } // namespace mrmesh

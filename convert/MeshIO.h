@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mrmesh {
 
@@ -25,6 +26,8 @@ inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(4) << 30;
 
 ImportedMesh readMeshFile(const std::string& path);
 void writeMeshFile(const std::string& path, const TriangleMesh& mesh);
+// Writes bytes to a file; Error(Io) naming the file on failure.
+void writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 // In-memory readers, the entry points of the fuzz targets and the robustness tests. `name`
 // is used in error messages only. `baseDir` is where a .gltf looks for external buffers.

@@ -1,5 +1,8 @@
 #include "convert/MeshWriters.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "convert/ByteReader.h"
 
 #include <charconv>
@@ -107,6 +110,58 @@ std::vector<std::uint8_t> encodeOff(const TriangleMesh& mesh) {
         out.push_back('\n');
     }
     return toBytes(out);
+}
+
+std::vector<std::uint8_t> encodeColoredPly(const ColoredMesh& c) {
+    const TriangleMesh& mesh = c.mesh;
+    std::string out;
+    out.reserve(256 + 12 * mesh.positions.size() + 16 * mesh.triangles.size() + 11 * c.edges.size());
+    append(out, "ply\nformat binary_little_endian 1.0\ncomment mrmesh debug stage\nelement vertex ");
+    appendNumber(out, std::uint64_t(mesh.positions.size()));
+    append(out, "\nproperty float x\nproperty float y\nproperty float z\nelement face ");
+    appendNumber(out, std::uint64_t(mesh.triangles.size()));
+    append(out, "\nproperty list uchar uint vertex_indices\nproperty uchar red\nproperty uchar green\n"
+                "property uchar blue\n");
+    if (!c.edges.empty()) {
+        append(out, "element edge ");
+        appendNumber(out, std::uint64_t(c.edges.size()));
+        append(out, "\nproperty int vertex1\nproperty int vertex2\nproperty uchar red\nproperty uchar green\n"
+                    "property uchar blue\n");
+    }
+    append(out, "end_header\n");
+    for (const Vec3& p : mesh.positions)
+        for (int k = 0; k < 3; ++k) appendLittleEndian(out, float(p[k]));
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        out.push_back(char(3));
+        for (VertexId v : mesh.triangles[f]) appendLittleEndian(out, std::uint32_t(v));
+        Rgb rgb = f < c.faceColors.size() ? c.faceColors[f] : Rgb{200, 200, 200};
+        for (std::uint8_t x : rgb) out.push_back(char(x));
+    }
+    for (std::size_t e = 0; e < c.edges.size(); ++e) {
+        for (VertexId v : c.edges[e]) appendLittleEndian(out, std::int32_t(v));
+        Rgb rgb = e < c.edgeColors.size() ? c.edgeColors[e] : Rgb{0, 0, 0};
+        for (std::uint8_t x : rgb) out.push_back(char(x));
+    }
+    return toBytes(out);
+}
+
+Rgb paletteColor(std::uint32_t index) {
+    // HSV with hue stepped by the golden ratio: neighbouring ids get distant hues.
+    double h = std::fmod(0.11 + 0.6180339887498949 * index, 1.0) * 6.0;
+    double s = index % 2 ? 0.55 : 0.75, v = index % 3 == 0 ? 0.95 : 0.85;
+    int sector = int(h);
+    double f = h - sector, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+    double r = v, g = t, b = p;
+    switch (sector % 6) {
+    case 1: r = q, g = v, b = p; break;
+    case 2: r = p, g = v, b = t; break;
+    case 3: r = p, g = q, b = v; break;
+    case 4: r = t, g = p, b = v; break;
+    case 5: r = v, g = p, b = q; break;
+    default: break;
+    }
+    auto byte = [](double x) { return std::uint8_t(std::lround(std::clamp(x, 0.0, 1.0) * 255)); };
+    return {byte(r), byte(g), byte(b)};
 }
 
 } // namespace mrmesh
