@@ -38,6 +38,7 @@ nlohmann::json repairsJson(const CleanReport& r) {
             {"duplicate_faces", r.duplicateFaces},
             {"non_manifold_edges", r.nonManifoldEdges},
             {"detached_faces", r.detachedFaces},
+            {"added_edges", r.addedEdges},
             {"non_manifold_vertices", r.nonManifoldVertices},
             {"added_vertices", r.addedVertices},
             {"isolated_faces", r.isolatedFaces},

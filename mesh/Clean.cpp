@@ -1,7 +1,7 @@
 // The orchestration of cleanMesh; each step's rule is documented in its own header:
 // WeldVertices.h (2, 3), RemoveDegenerateFaces.h (4, 5), RemoveDuplicateFaces.h (6),
-// RepairNonManifold.h (7, 8), OrientFaces.h (9). Vertex ids keep their input meaning until
-// the final compaction, which is why messages can name input vertices.
+// RepairNonManifold.h and PairFacesAtEdges.h (7, 8), OrientFaces.h (9). Vertex ids keep their input meaning
+// until the final compaction, which is why messages can name input vertices.
 #include "mesh/Clean.h"
 
 #include "mesh/EdgeIncidence.h"
@@ -82,6 +82,7 @@ TriangleMesh cleanMesh(const TriangleMesh& input, const CleanOptions& options, C
     const NonManifoldRepair nm = repairNonManifold(mesh, *edges, inputId, options.repairNonManifold);
     report.nonManifoldEdges = nm.nonManifoldEdges;
     report.detachedFaces = nm.detachedFaces;
+    report.addedEdges = nm.addedEdges;
     report.isolatedFaces = nm.isolatedFaces;
     report.nonManifoldVertices = nm.nonManifoldVertices;
     report.addedVertices = nm.addedVertices;

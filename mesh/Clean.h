@@ -6,8 +6,12 @@
 //   4. drop degenerate faces (an index repeated after welding)
 //   5. drop zero-area faces (three distinct but exactly collinear points, exact predicate)
 //   6. drop duplicate faces (same three vertices in any order; the first one is kept)
-//   7. repair non-manifold edges (more than two faces): see RepairNonManifold.h for the rule
-//   8. split non-manifold vertices (more than one fan of faces) into one vertex per fan
+//   7. repair non-manifold edges (more than two faces) by pairing their faces without ever
+//      contradicting an orientation implied by the manifold edges or by earlier pairs; each
+//      kept pair gets its own copy of the edge, unpaired faces are cut from that edge only
+//      (see RepairNonManifold.h and PairFacesAtEdges.h for the rule)
+//   8. split non-manifold vertices (more than one fan of faces) into one vertex per fan;
+//      this also realises the edge copies and cuts of step 7
 //   9. orient each component consistently; closed components outward (positive volume)
 //  10. drop unreferenced vertices (vertex ids are compacted, order kept)
 // A mesh that cannot be made a manifold orientable surface is reported through
@@ -35,10 +39,11 @@ struct CleanReport {
     std::uint64_t zeroAreaFaces = 0;        // dropped: collinear corners
     std::uint64_t duplicateFaces = 0;       // dropped: same vertex set as an earlier face
     std::uint64_t nonManifoldEdges = 0;     // edges with more than two faces, repaired
-    std::uint64_t detachedFaces = 0;        // faces cut loose from a non-manifold edge
-    std::uint64_t isolatedFaces = 0;        // detached faces that had to be cut off all edges
+    std::uint64_t detachedFaces = 0;        // faces left unpaired at a non-manifold edge (per edge)
+    std::uint64_t addedEdges = 0;           // edge copies beyond the first, one per extra kept pair
+    std::uint64_t isolatedFaces = 0;        // faces that had to be cut off all edges
     std::uint64_t nonManifoldVertices = 0;  // vertices with several fans, split
-    std::uint64_t addedVertices = 0;        // copies made by the two repairs above
+    std::uint64_t addedVertices = 0;        // vertex copies made by steps 7 and 8
     std::uint64_t flippedFaces = 0;         // faces reoriented to agree with their component
     std::uint64_t invertedComponents = 0;   // closed components reversed to face outward
     bool orientable = true;

@@ -1,6 +1,7 @@
 #include "mesh/RepairNonManifold.h"
 
 #include "mesh/DescribeVertex.h"
+#include "mesh/PairFacesAtEdges.h"
 #include "mesh/UnionFind.h"
 
 #include <algorithm>
@@ -10,11 +11,6 @@ namespace mrmesh {
 
 namespace {
 
-struct NonManifoldEdge {
-    std::uint32_t edge;
-    std::uint32_t kept[2]; // half-edges that stay on the edge
-};
-
 // The corners at the two ends of half-edge h, ordered (from, to).
 inline std::uint32_t cornerFrom(std::uint32_t h) {
     return h;
@@ -23,22 +19,13 @@ inline std::uint32_t cornerTo(std::uint32_t h) {
     return h / 3 * 3 + (h % 3 + 1) % 3;
 }
 
-// Corners at the same vertex belong to one fan when their faces share an edge at that
-// vertex that has exactly two uncut half-edges.
-UnionFind fansOf(const std::vector<Triangle>& t, const EdgeIncidence& edges, const std::vector<char>& cut) {
+// Corners at the same vertex belong to one fan when their faces are partners across an edge
+// at that vertex.
+UnionFind fansOf(const std::vector<Triangle>& t, const std::vector<std::uint32_t>& partner) {
     UnionFind fans(t.size() * 3);
-    for (std::size_t e = 0; e < edges.edgeCount(); ++e) {
-        std::uint32_t pair[2], found = 0;
-        for (std::uint32_t h : edges.halfEdges(e)) {
-            if (cut[h]) continue;
-            if (found == 2) {
-                found = 3;
-                break;
-            }
-            pair[found++] = h;
-        }
-        if (found != 2) continue;
-        const std::uint32_t a = pair[0], b = pair[1];
+    for (std::uint32_t a = 0; a < partner.size(); ++a) {
+        const std::uint32_t b = partner[a];
+        if (b == kNoPartner || b < a) continue;
         if (halfEdgeFrom(t, a) == halfEdgeFrom(t, b)) {
             fans.unite(cornerFrom(a), cornerFrom(b));
             fans.unite(cornerTo(a), cornerTo(b));
@@ -50,38 +37,96 @@ UnionFind fansOf(const std::vector<Triangle>& t, const EdgeIncidence& edges, con
     return fans;
 }
 
-// Cuts every detached face that would still share the edge, after the split, with two or more
-// other faces: their corners ended up in the same fans as the others' at both endpoints.
-// Returns the number of faces isolated.
-std::uint64_t isolateInseparable(const std::vector<Triangle>& t, const EdgeIncidence& edges,
-                                 const std::vector<NonManifoldEdge>& nonManifold, UnionFind& fans,
-                                 std::vector<char>& cut, std::vector<char>& isolated) {
-    std::uint64_t count = 0;
-    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>> ends;
-    for (const NonManifoldEdge& nm : nonManifold) {
-        ends.clear();
-        for (std::uint32_t h : edges.halfEdges(nm.edge)) {
-            std::uint32_t a = fans.find(cornerFrom(h)), b = fans.find(cornerTo(h));
-            if (halfEdgeFrom(t, h) > halfEdgeTo(t, h)) std::swap(a, b);
-            ends.push_back({{a, b}, h});
-        }
-        std::sort(ends.begin(), ends.end());
-        for (std::size_t i = 0; i < ends.size();) {
-            std::size_t j = i;
-            while (j < ends.size() && ends[j].first == ends[i].first) ++j;
-            if (j - i > 2)
-                for (std::size_t k = i; k < j; ++k) {
-                    const std::uint32_t f = ends[k].second / 3;
-                    if (!cut[ends[k].second] || isolated[f]) continue;
-                    isolated[f] = 1;
-                    cut[3 * f] = cut[3 * f + 1] = cut[3 * f + 2] = 1;
-                    ++count;
+void unpair(std::vector<std::uint32_t>& partner, std::uint32_t h) {
+    if (partner[h] == kNoPartner) return;
+    partner[partner[h]] = kNoPartner;
+    partner[h] = kNoPartner;
+}
+
+// After the split a half-edge lands on the edge between the copies of its endpoints, which
+// are named by their fans. At a non-manifold edge every such landing spot must hold exactly
+// one pair or one unpaired face; anything else would be non-manifold again (or join faces
+// the pairing kept apart, possibly against their orientation). Of a crowded spot the first
+// pair stays (else the first face); the other pairs are unpaired, and the other unpaired
+// faces, which no cut at this edge can separate, are cut off all their edges ("isolated").
+// The fans at a vertex depend only on the pairs on its edges, so an edge is judged only when
+// no change this round touched its endpoints; otherwise it waits for the recomputed fans
+// rather than cutting on stale ones. Returns whether another round is needed.
+class CoincidenceSeparator {
+  public:
+    CoincidenceSeparator(const std::vector<Triangle>& t, const EdgeIncidence& edges,
+                         const std::vector<std::uint32_t>& nonManifold, std::size_t vertexCount)
+        : t_(t), edges_(edges), nonManifold_(nonManifold), touched_(vertexCount, 0), isolated_(t.size(), 0) {}
+
+    bool round(UnionFind& fans, std::vector<std::uint32_t>& partner, std::uint64_t& isolatedCount) {
+        ++round_;
+        bool again = false;
+        for (std::uint32_t e : nonManifold_) {
+            const auto hs = edges_.halfEdges(e);
+            if (touched_[halfEdgeFrom(t_, hs[0])] == round_ || touched_[halfEdgeTo(t_, hs[0])] == round_) {
+                again = true;
+                continue;
+            }
+            spots_.clear();
+            for (std::uint32_t h : hs) {
+                std::uint32_t a = fans.find(cornerFrom(h)), b = fans.find(cornerTo(h));
+                if (halfEdgeFrom(t_, h) > halfEdgeTo(t_, h)) std::swap(a, b);
+                spots_.push_back({{a, b}, h}); // half-edges are in face order; sorting keeps it
+            }
+            std::sort(spots_.begin(), spots_.end());
+            for (std::size_t i = 0; i < spots_.size();) {
+                std::size_t j = i;
+                while (j < spots_.size() && spots_[j].first == spots_[i].first) ++j;
+                if (j - i > 2 || (j - i == 2 && partner[spots_[i].second] != spots_[i + 1].second)) {
+                    separate(i, j, partner, isolatedCount);
+                    again = true;
                 }
-            i = j;
+                i = j;
+            }
+        }
+        return again;
+    }
+
+  private:
+    void separate(std::size_t begin, std::size_t end, std::vector<std::uint32_t>& partner,
+                  std::uint64_t& isolatedCount) {
+        std::uint32_t keep = kNoPartner;
+        for (std::size_t k = begin; k < end && keep == kNoPartner; ++k)
+            if (partner[spots_[k].second] != kNoPartner) keep = spots_[k].second;
+        if (keep == kNoPartner) keep = spots_[begin].second;
+        const std::uint32_t keepPartner = partner[keep];
+        // Decided before any change: unpairing one half of a pair must not make the other
+        // half look like an unpaired face.
+        members_.clear();
+        for (std::size_t k = begin; k < end; ++k)
+            members_.push_back({spots_[k].second, partner[spots_[k].second] != kNoPartner});
+        for (const auto& [h, paired] : members_) {
+            if (h == keep || h == keepPartner) continue;
+            if (paired) {
+                touch(h);
+                unpair(partner, h);
+            } else if (!isolated_[h / 3]) {
+                isolated_[h / 3] = 1;
+                ++isolatedCount;
+                for (std::uint32_t x = h / 3 * 3; x < h / 3 * 3 + 3; ++x) {
+                    touch(x);
+                    unpair(partner, x);
+                }
+            }
         }
     }
-    return count;
-}
+
+    void touch(std::uint32_t h) { touched_[halfEdgeFrom(t_, h)] = touched_[halfEdgeTo(t_, h)] = round_; }
+
+    const std::vector<Triangle>& t_;
+    const EdgeIncidence& edges_;
+    const std::vector<std::uint32_t>& nonManifold_;
+    std::vector<std::uint32_t> touched_; // the last round that changed a pair at the vertex
+    std::vector<char> isolated_;
+    std::uint32_t round_ = 0;
+    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>> spots_;
+    std::vector<std::pair<std::uint32_t, bool>> members_;
+};
 
 } // namespace
 
@@ -89,53 +134,52 @@ NonManifoldRepair repairNonManifold(TriangleMesh& mesh, const EdgeIncidence& edg
                                     std::vector<VertexId>& inputId, bool repair) {
     NonManifoldRepair result;
     std::vector<Triangle>& t = mesh.triangles;
-    std::vector<char> cut(t.size() * 3, 0);
-    std::vector<NonManifoldEdge> nonManifold;
-    for (std::uint32_t e = 0; e < edges.edgeCount(); ++e) {
-        auto hs = edges.halfEdges(e);
-        if (hs.size() <= 2) continue;
-        std::uint32_t partner = hs[1];
-        for (std::uint32_t h : hs.subspan(1))
-            if (halfEdgeFrom(t, h) != halfEdgeFrom(t, hs[0])) {
-                partner = h;
-                break;
-            }
-        for (std::uint32_t h : hs) cut[h] = h != hs[0] && h != partner;
-        nonManifold.push_back({e, {hs[0], partner}});
-        result.detachedFaces += hs.size() - 2;
-        if (result.firstProblem.empty()) {
-            const VertexId a = halfEdgeFrom(t, hs[0]), b = halfEdgeTo(t, hs[0]);
-            result.firstProblem = "non-manifold edge (" + std::to_string(hs.size()) + " faces) between " +
-                                  describeVertex(inputId[a], mesh.positions[a]) + " and " +
-                                  describeVertex(inputId[b], mesh.positions[b]);
-        }
-    }
+    EdgePairing pairing = pairFacesAtEdges(t, edges);
+    std::vector<std::uint32_t>& partner = pairing.partner;
+    const std::vector<std::uint32_t>& nonManifold = pairing.nonManifoldEdges;
     result.nonManifoldEdges = nonManifold.size();
+    if (!nonManifold.empty()) {
+        const auto hs = edges.halfEdges(nonManifold[0]);
+        const VertexId a = halfEdgeFrom(t, hs[0]), b = halfEdgeTo(t, hs[0]);
+        result.firstProblem = "non-manifold edge (" + std::to_string(hs.size()) + " faces) between " +
+                              describeVertex(inputId[a], mesh.positions[a]) + " and " +
+                              describeVertex(inputId[b], mesh.positions[b]);
+    }
 
-    UnionFind fans = fansOf(t, edges, cut);
+    UnionFind fans = fansOf(t, partner);
     if (repair && !nonManifold.empty()) {
-        std::vector<char> isolated(t.size(), 0);
-        // Isolating only ever splits fans, so no new coincidence can appear; the loop ends
+        // Every round that changes something removes pairs, so the loop ends; in practice
         // after one or two rounds.
-        while (std::uint64_t n = isolateInseparable(t, edges, nonManifold, fans, cut, isolated)) {
-            result.isolatedFaces += n;
-            fans = fansOf(t, edges, cut);
+        CoincidenceSeparator separator(t, edges, nonManifold, mesh.positions.size());
+        while (separator.round(fans, partner, result.isolatedFaces)) fans = fansOf(t, partner);
+        for (std::uint32_t e : nonManifold) {
+            std::uint64_t pairs = 0;
+            for (std::uint32_t h : edges.halfEdges(e)) {
+                if (partner[h] == kNoPartner)
+                    ++result.detachedFaces;
+                else if (partner[h] > h)
+                    ++pairs;
+            }
+            if (pairs > 1) result.addedEdges += pairs - 1;
         }
     }
 
     // Corners in face order: the first fan met at a vertex is the one with the lowest face.
+    // Within a face corners go by vertex id, not by position in the face, so that the copies
+    // are numbered alike when the orientation pass has flipped the face (a cleaned mesh is
+    // then a fixed point of cleaning).
     const std::size_t vertexCount = mesh.positions.size();
     std::vector<VertexId> fanVertex(t.size() * 3, kInvalidId);
     std::vector<char> used(vertexCount, 0), split(vertexCount, 0);
     std::vector<VertexId> firstSplit; // vertices with several fans, in order of discovery
-    for (std::uint32_t c = 0; c < t.size() * 3; ++c) {
+    auto visit = [&](std::uint32_t c) {
         const std::uint32_t root = fans.find(c);
-        if (fanVertex[root] != kInvalidId) continue;
+        if (fanVertex[root] != kInvalidId) return;
         const VertexId v = t[c / 3][c % 3];
         if (!used[v]) {
             used[v] = 1;
             fanVertex[root] = v;
-            continue;
+            return;
         }
         if (!split[v]) {
             split[v] = 1;
@@ -150,6 +194,11 @@ NonManifoldRepair repairNonManifold(TriangleMesh& mesh, const EdgeIncidence& edg
         } else {
             fanVertex[root] = v;
         }
+    };
+    for (std::uint32_t f = 0; f < t.size(); ++f) {
+        std::uint32_t order[3] = {0, 1, 2};
+        std::sort(order, order + 3, [&](std::uint32_t x, std::uint32_t y) { return t[f][x] < t[f][y]; });
+        for (std::uint32_t i : order) visit(3 * f + i);
     }
     if (result.firstProblem.empty() && !firstSplit.empty()) {
         const VertexId v = *std::min_element(firstSplit.begin(), firstSplit.end());
@@ -157,7 +206,7 @@ NonManifoldRepair repairNonManifold(TriangleMesh& mesh, const EdgeIncidence& edg
                               " (faces around it form several fans)";
     }
     if (!repair) {
-        result.detachedFaces = result.addedVertices = 0;
+        result.addedVertices = 0;
         return result;
     }
     for (std::uint32_t c = 0; c < t.size() * 3; ++c) t[c / 3][c % 3] = fanVertex[fans.find(c)];

@@ -1,10 +1,13 @@
+#include "convert/MeshIO.h"
 #include "mesh/Clean.h"
 #include "mesh/Error.h"
 #include "support/Shapes.h"
+#include "support/SharedMeshes.h"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -112,7 +115,7 @@ TriangleMesh clean(const TriangleMesh& in, CleanReport& r, const CleanOptions& o
 bool noRepairs(const CleanReport& r) {
     return r.weldedExact == 0 && r.weldedTolerance == 0 && r.unreferencedVertices == 0 &&
            r.degenerateFaces == 0 && r.zeroAreaFaces == 0 && r.duplicateFaces == 0 &&
-           r.nonManifoldEdges == 0 && r.detachedFaces == 0 && r.isolatedFaces == 0 &&
+           r.nonManifoldEdges == 0 && r.detachedFaces == 0 && r.addedEdges == 0 && r.isolatedFaces == 0 &&
            r.nonManifoldVertices == 0 && r.addedVertices == 0 && r.flippedFaces == 0 &&
            r.invertedComponents == 0 && r.orientable && r.refusal.empty();
 }
@@ -368,39 +371,69 @@ TEST_CASE("cleanSplitsPinchedVertexIntoTwoClosedTetrahedra") {
 TEST_CASE("cleanCutsThirdPageOffABookOfTriangles") {
     TriangleMesh m;
     m.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-    m.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}}; // faces 0 and 2 run the spine oppositely
+    // Three separate pages: the first two pair up (the stored directions play no part, so
+    // page 1, which runs the spine as page 0 does, is flipped) and page 2 is cut off.
+    m.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}};
     CleanReport r;
     TriangleMesh out = clean(m, r);
     CHECK(r.nonManifoldEdges == 1);
     CHECK(r.detachedFaces == 1);
+    CHECK(r.addedEdges == 0);
     CHECK(r.isolatedFaces == 0);
     CHECK(r.addedVertices == 2);
-    CHECK(r.flippedFaces == 0);
+    CHECK(r.flippedFaces == 1);
     // The kept pair still shares the spine; the detached page shares no edge with it.
+    CHECK(out.triangles[0][0] == out.triangles[1][0]);
+    CHECK(out.triangles[0][1] == out.triangles[1][2]);
     Topology t = topologyOf(out);
     CHECK(t.components == 2);
     CHECK(t.facesPerComponent == std::vector<std::size_t>{2, 1});
     checkRepairedOutput(out, r);
 }
 
-TEST_CASE("cleanKeepsFirstTwoPagesWhenAllRunTheSpineTheSameWay") {
-    TriangleMesh m;
-    m.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
-    m.triangles = {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5}};
-    CleanReport r;
-    TriangleMesh out = clean(m, r);
-    CHECK(r.nonManifoldEdges == 1);
-    CHECK(r.detachedFaces == 2);
-    CHECK(r.flippedFaces == 1); // the second page, to agree with the first
-    Topology t = topologyOf(out);
-    CHECK(t.facesPerComponent == std::vector<std::size_t>{2, 1, 1});
-    checkRepairedOutput(out, r);
+TEST_CASE("cleanSplitsABookOfFourPagesIntoTwoEdgeCopiesKeepingEveryPage") {
+    // Four separate pages on the spine 0-1: pages 0 and 1 pair up, then pages 2 and 3, each
+    // pair on its own copy of the spine, whichever way the pages run it; one page of each pair
+    // is flipped when they run it the same way.
+    const std::vector<std::vector<Triangle>> layouts = {{{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5}},
+                                                        {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {1, 0, 5}},
+                                                        {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}, {1, 0, 5}}};
+    const std::uint64_t flips[] = {2, 0, 2};
+    for (std::size_t k = 0; k < layouts.size(); ++k) {
+        INFO("layout " << k);
+        TriangleMesh m;
+        m.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+        m.triangles = layouts[k];
+        CleanReport r;
+        TriangleMesh out = clean(m, r);
+        CHECK(r.nonManifoldEdges == 1);
+        CHECK(r.detachedFaces == 0);
+        CHECK(r.addedEdges == 1);
+        CHECK(r.isolatedFaces == 0);
+        CHECK(r.addedVertices == 2); // the second copy of the spine's two endpoints
+        CHECK(r.flippedFaces == flips[k]);
+        auto spine = [&](FaceId f) {
+            std::vector<VertexId> ends;
+            for (VertexId v : out.triangles[f])
+                if (out.positions[v].x == 0 && out.positions[v].y == 0) ends.push_back(v);
+            std::sort(ends.begin(), ends.end());
+            return ends;
+        };
+        CHECK(spine(0) == spine(1)); // each pair shares a copy of the spine
+        CHECK(spine(2) == spine(3));
+        CHECK(spine(0)[0] != spine(2)[0]); // and the two copies share no vertex
+        CHECK(spine(0)[1] != spine(2)[1]);
+        Topology t = topologyOf(out);
+        CHECK(t.facesPerComponent == std::vector<std::size_t>{2, 2});
+        CHECK(t.boundaryEdges == 8);
+        checkRepairedOutput(out, r);
+    }
 }
 
-TEST_CASE("cleanIsolatesADetachedFaceThatTheCutCannotSeparate") {
+TEST_CASE("cleanKeepsAClosedShellTogetherAndCutsTheFinOffItsEdge") {
     // A tetrahedron a b c e with a fin (b, a, d) on its edge ab. The fin comes before the
-    // tetrahedron's second face on ab, so the fin is kept on the edge; that face is still
-    // joined to the first face around both a and b, so cutting the edge alone leaves it there.
+    // tetrahedron's second face on ab, but the two tetrahedron faces already belong to one
+    // sheet, so they stay paired and the fin is the face cut from the edge.
     TriangleMesh m;
     const VertexId a = 0, b = 1, c = 2, d = 3, e = 4;
     m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 1}, {0.5, 0.3, 1}};
@@ -409,7 +442,144 @@ TEST_CASE("cleanIsolatesADetachedFaceThatTheCutCannotSeparate") {
     TriangleMesh out = clean(m, r);
     CHECK(r.nonManifoldEdges == 1);
     CHECK(r.detachedFaces == 1);
+    CHECK(r.isolatedFaces == 0);
+    CHECK(r.addedVertices == 2);
+    Topology t = topologyOf(out);
+    CHECK(t.facesPerComponent == std::vector<std::size_t>{4, 1});
+    CHECK(t.boundaryEdges == 3); // the closed tetrahedron has none
+    checkRepairedOutput(out, r);
+}
+
+TEST_CASE("cleanIsolatesALeftoverFaceThatTheSplitCannotSeparate") {
+    // Faces 1, 4 and 7 share edge 0-2 and all belong to one sheet. Faces 1 and 4 are the first
+    // consistent pair; face 7 is joined to face 1 around vertex 0 (through face 3) and to face
+    // 4 around vertex 2 (through face 5), so no split of 0 and 2 takes it off the pair's edge:
+    // it is cut off all its edges.
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {3, 0, 0}, {1, 2, 0}, {1, 1, 2}, {2, -1, 1}, {-1, 1, 1}};
+    m.triangles = {{3, 5, 1}, {2, 4, 0}, {2, 3, 4}, {1, 4, 0}, {5, 0, 2}, {1, 2, 5}, {5, 3, 4}, {0, 1, 2}};
+    CleanReport r;
+    TriangleMesh out = clean(m, r);
+    CHECK(r.zeroAreaFaces == 0);
+    CHECK(r.nonManifoldEdges == 1);
+    CHECK(r.detachedFaces == 1);
     CHECK(r.isolatedFaces == 1);
+    CHECK(r.addedEdges == 0);
+    // Face 7 alone, with three vertices of its own.
+    for (VertexId v : out.triangles[7])
+        for (FaceId f = 0; f < 7; ++f)
+            CHECK(std::find(out.triangles[f].begin(), out.triangles[f].end(), v) == out.triangles[f].end());
+    checkRepairedOutput(out, r);
+}
+
+TEST_CASE("cleanPairsAroundAnOddCycleThatTheEarliestPairsWouldClose") {
+    // A Möbius band cut into halves A (quads 0-5) and B (quads 6-11, the twisted end) meeting
+    // at two rungs, each rung also carrying a fin. B's faces from quad 9 on are stored
+    // reversed, so at both rungs A's face and B's face run the rung in opposite directions:
+    // pairing them at both (the earliest opposite pair) closes the band with its twist, an
+    // odd cycle. A consistent choice exists: one rung pairs A with B, the other pairs one of
+    // them with the fin, and the result is an orientable open band.
+    TriangleMesh m = moebiusStrip(12);
+    for (std::size_t f = 18; f < 24; ++f) std::swap(m.triangles[f][1], m.triangles[f][2]);
+    const VertexId fin1 = VertexId(m.positions.size()), fin2 = fin1 + 1;
+    m.positions.push_back({0, 0, 2});
+    m.positions.push_back({0, 0, -2});
+    m.triangles.push_back({12, 13, fin1}); // on the rung b6 t6 between A and B
+    m.triangles.push_back({0, 1, fin2});   // on the rung b0 t0 where the twist joins them
+    CleanReport r;
+    TriangleMesh out = clean(m, r);
+    CHECK(r.nonManifoldEdges == 2);
+    CHECK(r.detachedFaces == 2);
+    CHECK(r.isolatedFaces == 0);
+    CHECK(r.orientable);
+    checkRepairedOutput(out, r);
+}
+
+TEST_CASE("cleanRefusesNonOrientableOnlyWhenASheetIsNonOrientableByItself") {
+    // Random small soups in general position (no welds, no degenerate or duplicate faces):
+    // the output is always manifold and oriented, except that a refusal for orientation
+    // must be explained by a set of faces joined through exactly-two-face edges alone that
+    // cannot be oriented, checked here by an independent flood.
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    int refused = 0, repaired = 0;
+    for (int iteration = 0; iteration < 3000; ++iteration) {
+        TriangleMesh m;
+        const int vertices = 5 + int(rng() % 4), faces = 4 + int(rng() % 10);
+        for (int v = 0; v < vertices; ++v)
+            m.positions.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
+        std::set<std::array<VertexId, 3>> seen;
+        for (int f = 0; f < faces; ++f) {
+            Triangle t{VertexId(rng() % vertices), VertexId(rng() % vertices), VertexId(rng() % vertices)};
+            std::array<VertexId, 3> key{t[0], t[1], t[2]};
+            std::sort(key.begin(), key.end());
+            if (key[0] == key[1] || key[1] == key[2] || !seen.insert(key).second) continue;
+            m.triangles.push_back(t);
+        }
+        if (m.triangles.empty()) continue;
+        CleanReport r;
+        TriangleMesh out = clean(m, r);
+        INFO("iteration " << iteration);
+        REQUIRE(r.degenerateFaces + r.zeroAreaFaces + r.duplicateFaces + r.weldedExact == 0);
+        if (r.orientable) {
+            ++repaired;
+            checkRepairedOutput(out, r);
+            continue;
+        }
+        ++refused;
+        std::map<std::pair<VertexId, VertexId>, std::vector<std::pair<FaceId, bool>>> uses;
+        for (FaceId f = 0; f < m.triangles.size(); ++f)
+            for (int i = 0; i < 3; ++i) {
+                const VertexId a = m.triangles[f][i], b = m.triangles[f][(i + 1) % 3];
+                uses[std::minmax(a, b)].push_back({f, a < b});
+            }
+        std::vector<int> flip(m.triangles.size(), -1);
+        bool contradiction = false;
+        for (FaceId seed = 0; seed < m.triangles.size(); ++seed) {
+            if (flip[seed] >= 0) continue;
+            flip[seed] = 0;
+            std::vector<FaceId> stack{seed};
+            while (!stack.empty()) {
+                const FaceId f = stack.back();
+                stack.pop_back();
+                for (int i = 0; i < 3; ++i) {
+                    const VertexId a = m.triangles[f][i], b = m.triangles[f][(i + 1) % 3];
+                    const auto& u = uses[std::minmax(a, b)];
+                    if (u.size() != 2) continue;
+                    const auto [g, gForward] = u[0].first == f ? u[1] : u[0];
+                    const int want = flip[f] ^ int(gForward == (a < b));
+                    if (flip[g] < 0) {
+                        flip[g] = want;
+                        stack.push_back(g);
+                    } else if (flip[g] != want) {
+                        contradiction = true;
+                    }
+                }
+            }
+        }
+        CHECK(contradiction);
+    }
+    CHECK(repaired > 0);
+    CHECK(refused > 0);
+}
+
+TEST_CASE("cleanAcceptsTheDirtyBunnyAsAnOrientableManifold") {
+    // trimesh's dirty bunny: 87 duplicate faces, 125 non-manifold edges and 9 edges whose two
+    // faces run the same way, on a surface that can be oriented.
+    const std::string path = test::requireSharedMesh("bunny_dirty_trimesh.ply");
+    if (path.empty()) return;
+    const TriangleMesh in = readMeshFile(path).mesh;
+    CleanReport r;
+    TriangleMesh out = clean(in, r);
+    CHECK(r.refusal.empty());
+    CHECK(r.orientable);
+    CHECK(r.duplicateFaces == 87);
+    CHECK(r.nonManifoldEdges == 125);
+    CHECK(r.isolatedFaces == 0);
+    // The bunny itself stays one piece; only stray faces hanging off it come loose.
+    Topology t = topologyOf(out);
+    CHECK(*std::max_element(t.facesPerComponent.begin(), t.facesPerComponent.end()) >
+          out.faceCount() * 99 / 100);
     checkRepairedOutput(out, r);
 }
 
