@@ -2,6 +2,7 @@
 
 #include "mesh/Error.h"
 
+#include <algorithm>
 #include <string>
 
 namespace mrmesh {
@@ -23,40 +24,46 @@ HalfedgeMesh::HalfedgeMesh(const TriangleMesh& mesh) : triangles_(mesh.triangles
     const std::size_t nh = 3 * triangles_.size();
     if (nh >= kInvalidId) throwMeshError("mesh has too many faces for 32-bit halfedge ids");
 
-    // Outgoing halfedges of every vertex in compressed rows: valences are small, so matching a
-    // halfedge a->b with its opposite b->a is a short scan of b's row, with no hashing.
-    std::vector<std::uint32_t> rowStart(nv + 1, 0);
-    for (const Triangle& t : triangles_)
-        for (VertexId v : t) {
-            if (v >= nv) throwMeshError("face refers to vertex " + std::to_string(v) + " of " + std::to_string(nv));
-            ++rowStart[v + 1];
+    // Opposites by sorting halfedges on their undirected edge: O(n log n) whatever the
+    // valences (a scan of each vertex's row would be quadratic at a hub of a huge fan).
+    struct Key {
+        VertexId lo, hi;
+        HalfedgeId h;
+        bool operator<(const Key& o) const { return lo != o.lo ? lo < o.lo : (hi != o.hi ? hi < o.hi : h < o.h); }
+    };
+    std::vector<Key> keys(nh);
+    for (HalfedgeId h = 0; h < nh; ++h) {
+        VertexId a = from(h), b = to(h);
+        if (a >= nv || b >= nv)
+            throwMeshError("face " + std::to_string(h / 3) + " refers to a vertex beyond " + std::to_string(nv));
+        if (a == b) throwMeshError("degenerate face " + std::to_string(h / 3) + " repeats vertex " + std::to_string(a));
+        keys[h] = {std::min(a, b), std::max(a, b), h};
+    }
+    std::sort(keys.begin(), keys.end());
+    opposite_.assign(nh, kInvalidId);
+    for (std::size_t i = 0; i < nh;) {
+        std::size_t j = i;
+        while (j < nh && keys[j].lo == keys[i].lo && keys[j].hi == keys[i].hi) ++j;
+        if (j - i > 2) throwMeshError(edgeName(mesh, keys[i].lo, keys[i].hi) + " has more than two faces");
+        if (j - i == 2) {
+            HalfedgeId g = keys[i].h, h = keys[i + 1].h;
+            if (from(g) == from(h))
+                throwMeshError(edgeName(mesh, keys[i].lo, keys[i].hi) +
+                               " is used twice in the same direction (inconsistently oriented)");
+            opposite_[g] = h;
+            opposite_[h] = g;
         }
+        i = j;
+    }
+
+    // Outgoing halfedges of every vertex in compressed rows, for the fan check below.
+    std::vector<std::uint32_t> rowStart(nv + 1, 0);
+    for (HalfedgeId h = 0; h < nh; ++h) ++rowStart[from(h) + 1];
     for (std::size_t v = 0; v < nv; ++v) rowStart[v + 1] += rowStart[v];
     std::vector<HalfedgeId> outgoing(nh);
     {
         std::vector<std::uint32_t> fill(rowStart.begin(), rowStart.end() - 1);
         for (HalfedgeId h = 0; h < nh; ++h) outgoing[fill[from(h)]++] = h;
-    }
-
-    opposite_.assign(nh, kInvalidId);
-    for (HalfedgeId h = 0; h < nh; ++h) {
-        VertexId a = from(h), b = to(h);
-        if (a == b) throwMeshError("degenerate face " + std::to_string(h / 3) + " repeats vertex " + std::to_string(a));
-        HalfedgeId match = kInvalidId;
-        for (std::uint32_t i = rowStart[a]; i < rowStart[a + 1]; ++i) {
-            HalfedgeId g = outgoing[i];
-            if (g != h && to(g) == b)
-                throwMeshError(edgeName(mesh, a, b) +
-                               " is used twice in the same direction (non-manifold or inconsistently oriented)");
-        }
-        for (std::uint32_t i = rowStart[b]; i < rowStart[b + 1]; ++i) {
-            HalfedgeId g = outgoing[i];
-            if (to(g) == a) {
-                if (match != kInvalidId) throwMeshError(edgeName(mesh, a, b) + " has more than two faces");
-                match = g;
-            }
-        }
-        opposite_[h] = match;
     }
 
     // One outgoing halfedge per vertex, the boundary one where there is one; then every

@@ -4,6 +4,12 @@
 
 namespace mrmesh {
 
+namespace {
+// Each face looks for a partner among the next few faces of its edge only, so a hostile edge
+// shared by k faces costs O(k) instead of O(k^2); real non-manifold edges have a handful.
+constexpr std::size_t kPartnerCandidates = 32;
+} // namespace
+
 EdgePairing pairFacesAtEdges(const std::vector<Triangle>& t, const EdgeIncidence& edges) {
     EdgePairing result;
     result.partner.assign(t.size() * 3, kNoPartner);
@@ -28,7 +34,7 @@ EdgePairing pairFacesAtEdges(const std::vector<Triangle>& t, const EdgeIncidence
         for (const bool closingOnly : {true, false})
             for (std::size_t i = 0; i < hs.size(); ++i) {
                 if (partner[hs[i]] != kNoPartner) continue;
-                for (std::size_t j = i + 1; j < hs.size(); ++j) {
+                for (std::size_t j = i + 1; j < hs.size() && j <= i + kPartnerCandidates; ++j) {
                     const std::uint32_t a = hs[i], b = hs[j];
                     if (partner[b] != kNoPartner) continue;
                     if (closingOnly && !parity.sameSet(a / 3, b / 3)) continue;

@@ -1,6 +1,7 @@
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
 #include "mesh/Error.h"
+#include "mesh/Topology.h"
 #include "support/Shapes.h"
 #include "support/SharedMeshes.h"
 
@@ -713,4 +714,23 @@ TEST_CASE("cleanDropsUnreferencedVerticesKeepingTheOrderOfTheRest") {
     CHECK(r.unreferencedVertices == 2);
     CHECK(out.positions == tet.positions);
     CHECK(out.triangles == tet.triangles);
+}
+
+TEST_CASE("cleanPairsAHugeBookOfFacesOnOneEdgeInLinearTime") {
+    // 20,000 pages on one spine: a hostile input that a quadratic pairing would not finish.
+    TriangleMesh book;
+    book.positions = {{0, 0, 0}, {0, 0, 1}};
+    const int pages = 20000;
+    for (int i = 0; i < pages; ++i) {
+        double a = 2 * 3.141592653589793 * i / pages;
+        book.positions.push_back({std::cos(a), std::sin(a), 0.5});
+        book.triangles.push_back({0, 1, VertexId(2 + i)});
+    }
+    CleanReport report;
+    TriangleMesh out = cleanMesh(book, CleanOptions{}, report);
+    CHECK(report.refusal.empty());
+    CHECK(report.nonManifoldEdges == 1);
+    CHECK(out.triangles.size() == std::size_t(pages));
+    MeshTopology topo = analyzeTopology(out);
+    CHECK(topo.manifold());
 }

@@ -107,6 +107,16 @@ TEST_CASE("checkRepairsAwkwardFilesAsDocumented") {
         {"hourglass_ico.obj", 0, 24, 40, 2, 0, 0},
         // 403 seam duplicates welded, one pinched vertex split.
         {"teapot.obj", 0, 3242, 6320, 4, 6, 0},
+        // The fin edge is split into one copy per consistent pair of faces (mesh/PairFacesAtEdges.h).
+        {"draco_non_manifold_wrap.obj", 0, 12, 12, 2, 2, 0},
+        // Welding its 2 duplicate vertices makes a duplicate face and one non-manifold edge.
+        {"suzanne.obj", 0, 509, 967, 4, 5, 0},
+        {"triple_vierbein.obj", 0, 97, 108, 3, 3, 0},
+        // The duplicate face is dropped; the fin faces are cut from the closed tetrahedron.
+        {"joined_tetrahedra.obj", 0, 8, 7, 2, 1, 0},
+        // trimesh's dirty bunny: 87 duplicate faces, 125 non-manifold edges; 63 loose faces
+        // are cut off, the bunny itself stays one orientable sheet.
+        {"bunny_dirty_trimesh.ply", 0, 8340, 16214, 69, 73, 0},
     };
     for (const Expected& e : rows) verify(e);
 }

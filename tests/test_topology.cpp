@@ -126,3 +126,14 @@ TEST_CASE("halfedgeMeshRefusesNonManifoldInput") {
     std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
     CHECK_THROWS_AS(HalfedgeMesh{flipped}, Error);
 }
+
+TEST_CASE("halfedgeMeshAndTopologyHandleAVertexOfHugeValence") {
+    // One fan of 200,000 triangles: quadratic neighbour searches at the hub would never finish.
+    TriangleMesh fan = test::disk(1, 200000);
+    HalfedgeMesh h(fan);
+    CHECK(h.valence(0) == 200000);
+    CHECK(h.boundaryLoops().size() == 1);
+    MeshTopology t = analyzeTopology(fan);
+    CHECK(t.manifold());
+    CHECK(*t.genus == 0);
+}
