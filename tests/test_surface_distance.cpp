@@ -142,7 +142,7 @@ TEST_CASE("squareShiftedInItsPlaneHasHausdorffEqualToTheShift") {
     }
 }
 
-TEST_CASE("scaledIcosphereDistancesLieInTheRadialBracket") {
+TEST_CASE("scaledIcosphereDistancesLieInTheRadialBracket" * doctest::test_suite("slow")) {
     // A has its vertices on the unit sphere, so its points have norms in [rIn, 1], rIn the
     // smallest distance from the centre to a face; B = 1.1 A has norms in [1.1 rIn, 1.1].
     // Every distance between them is therefore >= 1.1 rIn - 1, and <= 0.1 because p -> 1.1 p
@@ -215,7 +215,7 @@ TEST_CASE("sameSeedReproducesAndAnotherSeedDrawsOtherSamples") {
     CHECK(other.bToA.mean != first.bToA.mean);
 }
 
-TEST_CASE("anotherSeedAgreesWithinOnePercentAtTheDefaultSampleCount") {
+TEST_CASE("anotherSeedAgreesWithinOnePercentAtTheDefaultSampleCount" * doctest::test_suite("slow")) {
     const TriangleMesh a = test::torus(64, 32);
     const TriangleMesh b = scaled(a, 1.02);
     SurfaceDistanceOptions options;
