@@ -1,0 +1,130 @@
+// The remeshing front end, Eck et al. §5-6 (see the header for the stages and fallbacks).
+#include "codec/encode/remesh/BuildParametrization.h"
+
+#include "codec/encode/remesh/ParametrizationQueries.h"
+#include "codec/encode/remesh/RegionParametrization.h"
+#include "mesh/Error.h"
+#include "mesh/Topology.h"
+
+#include <chrono>
+
+namespace mrmesh {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<std::vector<Vec3>> polylines(const DelaunayComplex& dc) {
+    std::vector<std::vector<Vec3>> out;
+    for (const DelaunayEdge& e : dc.edges) {
+        std::vector<Vec3> line;
+        for (VertexId v : e.path) line.push_back(dc.mesh.positions[v]);
+        out.push_back(std::move(line));
+    }
+    return out;
+}
+
+// χ and boundary loops of the base complex against M's, in total and per component count.
+void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
+    const MeshTopology b = analyzeTopology(base), m = analyzeTopology(mesh);
+    if (!b.manifold() || !b.orientable) throwMeshError("the base complex is not an orientable manifold");
+    if (b.components.size() != m.components.size())
+        throwMeshError("the base complex has " + std::to_string(b.components.size()) + " components, M has " +
+                       std::to_string(m.components.size()));
+    if (b.eulerCharacteristic != m.eulerCharacteristic || b.boundaryLoops != m.boundaryLoops)
+        throwMeshError("the base complex has Euler characteristic " + std::to_string(b.eulerCharacteristic) +
+                       " and " + std::to_string(b.boundaryLoops) + " boundary loops, M has " +
+                       std::to_string(m.eulerCharacteristic) + " and " + std::to_string(m.boundaryLoops));
+}
+
+} // namespace
+
+BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseComplexOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    BaseComplexBuild out;
+    BaseComplexStats& s = out.stats;
+    auto trivial = [&](const std::string& why) {
+        if (!options.fallbackToTrivial) throwMeshError(why);
+        s.usedTrivial = true;
+        s.fallbackReason = why;
+        out.parametrization = trivialParametrization(cleaned);
+        out.baseMesh = cleaned;
+        s.baseFaces = std::uint32_t(cleaned.faceCount());
+        s.baseVertices = std::uint32_t(cleaned.vertexCount());
+    };
+
+    auto t0 = std::chrono::steady_clock::now();
+    out.tiling = tileWithRefinement(cleaned, options.voronoi, options.refinement);
+    s.secondsTiling = secondsSince(t0);
+    s.refinementLevels = out.tiling.levels;
+    s.tilingAttempts = out.tiling.attempts;
+    out.tileOfFace = out.tiling.tiling.tileOfFace;
+    s.tiles = out.tiling.tiling.tileCount();
+    if (out.tiling.useOriginalAsBase) {
+        trivial("no Voronoi tiling: " + out.tiling.tiling.reason);
+        s.secondsTotal = secondsSince(start);
+        return out;
+    }
+    try {
+        t0 = std::chrono::steady_clock::now();
+        const HalfedgeMesh he(out.tiling.mesh);
+        DelaunayOptions delaunay = options.delaunay;
+        DelaunayComplex dc = buildInitialDelaunayComplex(out.tiling.mesh, he, out.tiling.tiling, delaunay);
+        s.secondsInitialPaths = secondsSince(t0);
+        s.harmonicMaps += dc.stats.harmonicMaps;
+        s.weightFallbacks += dc.stats.weightFallbacks;
+        s.chordsSplit += dc.stats.chordsSplit;
+        s.snappedCrossings += dc.stats.snappedCrossings;
+        s.snappedMidpoints = dc.stats.snappedMidpoints;
+        s.unsnappedRetries = dc.stats.unsnappedRetries;
+        out.initialPaths = polylines(dc);
+
+        t0 = std::chrono::steady_clock::now();
+        if (options.straighten) {
+            StraightenOptions so;
+            so.paths = delaunay.paths;
+            so.harmonic = delaunay.harmonic;
+            so.passes = options.straightenPasses;
+            StraightenStats ss = straightenDelaunayEdges(dc, so);
+            s.straightened = ss.straightened;
+            s.straighteningSkipped = ss.skipped;
+            s.straighteningSkipReasons = ss.skipReasons;
+            s.harmonicMaps += ss.harmonicMaps;
+            s.weightFallbacks += ss.weightFallbacks;
+            s.chordsSplit += ss.chordsSplit;
+            s.snappedCrossings += ss.snappedCrossings;
+        }
+        out.straightenedPaths = polylines(dc);
+        s.secondsStraightening = secondsSince(t0);
+
+        s.baseVertices = std::uint32_t(dc.vertexOnMesh.size());
+        s.baseFaces = std::uint32_t(dc.faces.size());
+        s.baseEdges = std::uint32_t(dc.edges.size());
+        for (const DelaunayEdge& e : dc.edges) s.boundaryBaseEdges += e.onBoundary;
+        out.baseMesh.triangles = dc.faces;
+        for (VertexId v : dc.vertexOnMesh) out.baseMesh.positions.push_back(dc.mesh.positions[v]);
+        checkBaseTopology(out.baseMesh, out.tiling.mesh);
+
+        t0 = std::chrono::steady_clock::now();
+        RegionParametrizationStats rs;
+        out.parametrization = parametrizeRegions(std::move(dc), options.harmonic, rs);
+        s.harmonicMaps += rs.harmonicMaps;
+        s.weightFallbacks += rs.weightFallbacks;
+        s.chordsSplit += rs.chordsSplit;
+        s.secondsParametrization = secondsSince(t0);
+
+        t0 = std::chrono::steady_clock::now();
+        if (options.validate) validateParametrization(out.parametrization);
+        s.secondsValidation = secondsSince(t0);
+    } catch (const Error& e) {
+        trivial(std::string("base complex construction failed: ") + e.what());
+    }
+    s.meshVertices = out.parametrization.mesh.vertexCount();
+    s.meshFaces = out.parametrization.mesh.faceCount();
+    s.secondsTotal = secondsSince(start);
+    return out;
+}
+
+} // namespace mrmesh

@@ -1,0 +1,60 @@
+// The whole of Eck et al. §5-6 from a cleaned mesh: Voronoi-like tiles (§5.1, with the
+// refinement fallback of RefinedTiling.h), the initial Delaunay paths (§5.2), their
+// straightening (§5.2) and the harmonic parametrization over the base complex (§6).
+//
+// Fallback chain: the tiling refines and retries as tileWithRefinement does; when no tiling
+// succeeds, or when a later stage fails on the tiling found, the result is
+// trivialParametrization(M) (K⁰ = M, the paper's fallback) and stats.usedTrivial says why.
+// Straightening skips (and counts) edges it cannot straighten.
+#pragma once
+
+#include "codec/encode/remesh/Parametrization.h"
+#include "codec/encode/remesh/RefinedTiling.h"
+#include "codec/encode/remesh/StraightenEdges.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrmesh {
+
+struct BaseComplexOptions {
+    VoronoiOptions voronoi;
+    RefinementRule refinement;
+    DelaunayOptions delaunay;
+    bool straighten = true;
+    std::uint32_t straightenPasses = 1;
+    HarmonicMapOptions harmonic;   // §6 region maps (and §5.2 maps, via delaunay / straightening)
+    bool fallbackToTrivial = true; // otherwise a failing stage throws its Error(Mesh)
+    bool validate = true;          // run validateParametrization on the result
+};
+
+struct BaseComplexStats {
+    std::uint32_t tiles = 0, baseVertices = 0, baseEdges = 0, boundaryBaseEdges = 0, baseFaces = 0;
+    std::uint32_t refinementLevels = 0, tilingAttempts = 0;
+    std::uint32_t harmonicMaps = 0, weightFallbacks = 0, chordsSplit = 0, snappedCrossings = 0;
+    std::uint32_t snappedMidpoints = 0, unsnappedRetries = 0;
+    std::uint32_t straightened = 0, straighteningSkipped = 0;
+    std::vector<std::string> straighteningSkipReasons;
+    std::size_t meshVertices = 0, meshFaces = 0; // of M'
+    bool usedTrivial = false;
+    std::string fallbackReason;
+    double secondsTiling = 0, secondsInitialPaths = 0, secondsStraightening = 0, secondsParametrization = 0,
+           secondsValidation = 0, secondsTotal = 0;
+};
+
+struct BaseComplexBuild {
+    Parametrization parametrization;
+    RefinedTiling tiling; // the tiled mesh (input or its midpoint refinement) and its tiles
+    // Debug stages: tile id per face of tiling.mesh, the paths before and after
+    // straightening as 3D polylines (one per base edge), and the base mesh: base vertices at
+    // their M' positions with the base faces.
+    std::vector<std::uint32_t> tileOfFace;
+    std::vector<std::vector<Vec3>> initialPaths, straightenedPaths;
+    TriangleMesh baseMesh;
+    BaseComplexStats stats;
+};
+
+BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseComplexOptions& options = {});
+
+} // namespace mrmesh
