@@ -50,6 +50,7 @@ BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseCom
         s.usedTrivial = true;
         s.fallbackReason = why;
         out.parametrization = trivialParametrization(cleaned);
+        out.baseEdges.clear();
         out.baseMesh = cleaned;
         s.baseFaces = std::uint32_t(cleaned.faceCount());
         s.baseVertices = std::uint32_t(cleaned.vertexCount());
@@ -106,6 +107,7 @@ BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseCom
         out.baseMesh.triangles = dc.faces;
         for (VertexId v : dc.vertexOnMesh) out.baseMesh.positions.push_back(dc.mesh.positions[v]);
         checkBaseTopology(out.baseMesh, out.tiling.mesh);
+        out.baseEdges = dc.edges;
 
         t0 = std::chrono::steady_clock::now();
         RegionParametrizationStats rs;

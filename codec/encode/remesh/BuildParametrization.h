@@ -52,6 +52,8 @@ struct BaseComplexBuild {
     std::vector<std::uint32_t> tileOfFace;
     std::vector<std::vector<Vec3>> initialPaths, straightenedPaths;
     TriangleMesh baseMesh;
+    // The base edges with their final paths as chains of M' vertices (empty when trivial).
+    std::vector<DelaunayEdge> baseEdges;
     BaseComplexStats stats;
 };
 

@@ -142,23 +142,28 @@ TracedSegment SegmentTracer::trace(const Vec2& from, const Vec2& to) const {
             const std::array<int, 3> s{sign(t[0]), sign(t[1]), sign(t[2])};
             const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
             if (pos && neg) {
+                // Candidates are kept apart from exit/next: a face that is not passed through must
+                // not overwrite an along-edge step found in an earlier face.
                 double exitT = -INFINITY;
+                PathCrossing faceExit;
+                Feature faceNext;
                 for (int k = 0; k < 3; ++k) {
                     const VertexId a = t[k], b = t[(k + 1) % 3];
                     if (s[k] == 0) {
                         const double tv = paramOf(uv[a]);
                         if (tv > exitT)
-                            exitT = tv, exit = vertexCrossing(a, tv), next = {Feature::Kind::Vertex, g, k, a};
+                            exitT = tv, faceExit = vertexCrossing(a, tv),
+                            faceNext = {Feature::Kind::Vertex, g, k, a};
                     } else if (s[(k + 1) % 3] == -s[k]) {
                         const double da = lineDistance(a), db = lineDistance(b);
                         PathCrossing c = edgeCrossing(a, b, da / (da - db), 0.0);
                         c.segmentParameter = paramOf(c.uv);
                         if (c.segmentParameter > exitT)
-                            exitT = c.segmentParameter, exit = c,
-                            next = {Feature::Kind::Edge, g, k, kInvalidId};
+                            exitT = c.segmentParameter, faceExit = c,
+                            faceNext = {Feature::Kind::Edge, g, k, kInvalidId};
                     }
                 }
-                if (exitT > tNow + epsT) through = true, face = g;
+                if (exitT > tNow + epsT) through = true, face = g, exit = faceExit, next = faceNext;
             } else if (at.kind != Feature::Kind::Face) {
                 for (int k = 0; k < 3; ++k) {
                     if (s[k] != 0 || s[(k + 1) % 3] != 0) continue;

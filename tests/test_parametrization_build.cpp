@@ -1,0 +1,88 @@
+// The parametrization of Eck et al. §6 built from meshes (buildParametrization): valid, on
+// M's surface, and usable end to end by the §7 resampling and error bound.
+#include "codec/encode/remesh/BuildParametrization.h"
+#include "codec/encode/remesh/MidpointSubdivision.h"
+#include "codec/encode/remesh/ParametrizationQueries.h"
+#include "support/BaseComplexChecks.h"
+#include "support/Shapes.h"
+#include "support/SharedMeshes.h"
+
+#include <doctest/doctest.h>
+
+using namespace mrmesh;
+
+namespace {
+
+void checkShared(const std::string& name, bool endToEnd) {
+    std::string path = test::requireSharedMesh(name);
+    if (path.empty()) return;
+    TriangleMesh m = test::readCleanedSharedMesh(path);
+    BaseComplexBuild b = test::buildOrFail(m);
+    MESSAGE(name << ": " << b.stats.baseFaces << " base faces, total " << b.stats.secondsTotal << " s");
+    test::checkParametrizationOnSurface(m, b);
+    if (endToEnd) test::checkRemeshEndToEnd(m, b);
+}
+
+} // namespace
+
+TEST_CASE("parametrizationOfIcosphereIsValidOnTheSurfaceAndResamples") {
+    TriangleMesh m = test::icosphere(3);
+    BaseComplexBuild b = test::buildOrFail(m);
+    test::checkParametrizationOnSurface(m, b);
+    test::checkRemeshEndToEnd(m, b);
+}
+
+TEST_CASE("parametrizationOfTorusIsValidOnTheSurfaceAndResamples") {
+    TriangleMesh m = test::torus(48, 16);
+    BaseComplexBuild b = test::buildOrFail(m);
+    test::checkParametrizationOnSurface(m, b);
+    test::checkRemeshEndToEnd(m, b);
+}
+
+TEST_CASE("parametrizationWithoutStraighteningIsValid") {
+    TriangleMesh m = test::torus(48, 16);
+    BaseComplexOptions o;
+    o.straighten = false;
+    BaseComplexBuild b = test::buildOrFail(m, o);
+    test::checkParametrizationOnSurface(m, b);
+}
+
+TEST_CASE("parametrizationOfSpotIsValidOnTheSurfaceAndResamples") {
+    checkShared("spot.obj", true);
+}
+TEST_CASE("parametrizationOfHoles3IsValidOnTheSurfaceAndResamples") {
+    checkShared("holes3.off", true);
+}
+TEST_CASE("parametrizationOfFertilityIsValidOnTheSurface") {
+    checkShared("fertility.off", false);
+}
+TEST_CASE("parametrizationOfCatHeadIsValidOnTheSurfaceAndResamples") {
+    checkShared("cat_head.obj", true);
+}
+TEST_CASE("parametrizationOfCamelheadIsValidOnTheSurface") {
+    checkShared("camelhead.off", false);
+}
+
+TEST_CASE("parametrizationOfTwoSubdividedComponentsResamplesBoth") {
+    TriangleMesh m = subdivideMidpoint(subdivideMidpoint(test::twoComponents()).mesh).mesh;
+    BaseComplexBuild b = test::buildOrFail(m);
+    test::checkParametrizationOnSurface(m, b);
+    test::checkRemeshEndToEnd(m, b);
+}
+
+TEST_CASE("coarseShapesGetABaseComplexOrTheTrivialParametrization") {
+    TriangleMesh triangle;
+    triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.triangles = {{0, 1, 2}};
+    for (const TriangleMesh& m : {test::tetrahedron(), test::cube(), triangle}) {
+        BaseComplexBuild b = buildParametrization(m);
+        CHECK(parametrizationProblem(b.parametrization).empty());
+        if (b.stats.usedTrivial) {
+            CHECK_FALSE(b.stats.fallbackReason.empty());
+            CHECK(b.parametrization.base.faces == m.triangles);
+        } else {
+            test::checkParametrizationOnSurface(m, b);
+            test::checkBaseComplex(m, b);
+        }
+    }
+}
