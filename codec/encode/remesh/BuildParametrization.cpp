@@ -6,6 +6,7 @@
 #include "mesh/Error.h"
 #include "mesh/Topology.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace mrmesh {
@@ -26,17 +27,24 @@ std::vector<std::vector<Vec3>> polylines(const DelaunayComplex& dc) {
     return out;
 }
 
-// χ and boundary loops of the base complex against M's, in total and per component count.
+// χ and boundary loops of the base complex against M's, per component (as multisets: the
+// components are numbered differently).
 void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
     const MeshTopology b = analyzeTopology(base), m = analyzeTopology(mesh);
     if (!b.manifold() || !b.orientable) throwMeshError("the base complex is not an orientable manifold");
-    if (b.components.size() != m.components.size())
-        throwMeshError("the base complex has " + std::to_string(b.components.size()) + " components, M has " +
-                       std::to_string(m.components.size()));
-    if (b.eulerCharacteristic != m.eulerCharacteristic || b.boundaryLoops != m.boundaryLoops)
+    auto types = [](const MeshTopology& t) {
+        std::vector<std::pair<std::int64_t, std::uint64_t>> v;
+        for (const ComponentTopology& c : t.components)
+            v.emplace_back(c.eulerCharacteristic, c.boundaryLoops);
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    if (types(b) != types(m))
         throwMeshError("the base complex has Euler characteristic " + std::to_string(b.eulerCharacteristic) +
-                       " and " + std::to_string(b.boundaryLoops) + " boundary loops, M has " +
-                       std::to_string(m.eulerCharacteristic) + " and " + std::to_string(m.boundaryLoops));
+                       ", " + std::to_string(b.boundaryLoops) + " boundary loops and " +
+                       std::to_string(b.components.size()) + " components; M has " +
+                       std::to_string(m.eulerCharacteristic) + ", " + std::to_string(m.boundaryLoops) +
+                       " and " + std::to_string(m.components.size()));
 }
 
 } // namespace
