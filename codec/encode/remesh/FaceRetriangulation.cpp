@@ -56,6 +56,11 @@ FaceRetriangulation retriangulateFace(const std::array<VertexId, 3>& corners,
     }
     for (const FramePoint& p : points) {
         if (!out.ok()) break;
+        // Edge points are exactly on the edges (dyadic parameters), so this test is exact for them.
+        if (!(p.x >= 0 && p.y >= 0 && p.x + p.y <= 1)) {
+            out.problem = "point " + std::to_string(p.id) + " lies outside the face";
+            break;
+        }
         if (handle.count(p.id)) {
             out.problem = "point " + std::to_string(p.id) + " is given twice";
             break;
@@ -71,10 +76,6 @@ FaceRetriangulation retriangulateFace(const std::array<VertexId, 3>& corners,
         handle[p.id] = v;
     }
     if (!out.ok()) return out;
-    if (cdt.number_of_vertices() != points.size() + 3) {
-        out.problem = "a point lies outside the face";
-        return out;
-    }
     try {
         for (const auto& [a, b] : segments) {
             auto ia = handle.find(a), ib = handle.find(b);
