@@ -14,5 +14,6 @@ struct Context {
 void addCheckCommand(CLI::App& app, Context& ctx);
 void addConvertCommand(CLI::App& app, Context& ctx);
 void addCompareCommand(CLI::App& app, Context& ctx);
+void addRemeshCommand(CLI::App& app, Context& ctx);
 
 } // namespace mrmesh::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     cli::addCheckCommand(app, ctx);
     cli::addConvertCommand(app, ctx);
     cli::addCompareCommand(app, ctx);
+    cli::addRemeshCommand(app, ctx);
 
 
     try {

@@ -1,0 +1,181 @@
+// mrmesh remesh IN OUT: Eck et al. §3-7, a subdivision-connectivity remesh within ε1.
+#include "cli/Command.h"
+#include "cli/Progress.h"
+#include "cli/Tolerance.h"
+#include "codec/encode/remesh/Remesher.h"
+#include "convert/MeshIO.h"
+#include "convert/MeshWriters.h"
+#include "mesh/Clean.h"
+#include "mesh/Error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace mrmesh::cli {
+
+namespace {
+
+struct RemeshCommandOptions {
+    std::string input, output;
+    std::string eps1 = "0.5%";
+    std::string sampling = "hybrid";
+    int maxLevel = 7;
+    std::string statsPath, debugDir;
+};
+
+std::uint64_t peakMemoryBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return std::uint64_t(usage.ru_maxrss) * 1024; // Linux reports kilobytes
+}
+
+// A mesh plus polylines (each becomes a chain of extra vertices joined by coloured edges).
+ColoredMesh withPolylines(const TriangleMesh& mesh, const std::vector<Rgb>& faceColors,
+                          const std::vector<std::vector<Vec3>>& polylines) {
+    ColoredMesh c;
+    c.mesh = mesh;
+    c.faceColors = faceColors;
+    for (const auto& line : polylines) {
+        VertexId first = VertexId(c.mesh.positions.size());
+        c.mesh.positions.insert(c.mesh.positions.end(), line.begin(), line.end());
+        for (std::size_t i = 1; i < line.size(); ++i) {
+            c.edges.push_back({VertexId(first + i - 1), VertexId(first + i)});
+            c.edgeColors.push_back({20, 20, 20});
+        }
+    }
+    return c;
+}
+
+void writeDebugStages(const std::string& dir, const RemeshResult& r) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throwIoError(dir, "cannot create directory: " + ec.message());
+    auto out = [&](const char* name, const ColoredMesh& c) {
+        writeFileBytes((fs::path(dir) / name).string(), encodeColoredPly(c));
+    };
+    const BaseComplexBuild& b = r.base;
+    std::vector<Rgb> tileColors;
+    for (std::uint32_t t : b.tileOfFace) tileColors.push_back(paletteColor(t));
+    out("1b_tiles.ply", withPolylines(b.tiling.mesh, tileColors, {}));
+    out("1c_initial_paths.ply", withPolylines(b.tiling.mesh, tileColors, b.initialPaths));
+    const Parametrization& rho = b.parametrization;
+    std::vector<Rgb> regionColors;
+    for (std::uint32_t f : rho.baseFaceOfFace) regionColors.push_back(paletteColor(f));
+    out("1d_straightened.ply", withPolylines(rho.mesh, regionColors, b.straightenedPaths));
+    std::vector<Rgb> baseColors;
+    for (std::uint32_t f = 0; f < b.baseMesh.triangles.size(); ++f) baseColors.push_back(paletteColor(f));
+    out("1e_base_mesh.ply", withPolylines(b.baseMesh, baseColors, {}));
+    std::vector<Rgb> remeshColors;
+    const int shift = 2 * r.remesh.level();
+    for (std::size_t t = 0; t < r.remesh.mesh.triangles.size(); ++t)
+        remeshColors.push_back(paletteColor(std::uint32_t(t >> shift)));
+    out("1f_remesh.ply", withPolylines(r.remesh.mesh, remeshColors, {}));
+}
+
+SamplingStrategy parseSampling(const std::string& s) {
+    if (s == "hybrid") return SamplingStrategy::Hybrid;
+    if (s == "param" || s == "parametric") return SamplingStrategy::Parametric;
+    if (s == "geom" || s == "geometric") return SamplingStrategy::Geometric;
+    throw Error(ErrorKind::Usage, "--sampling: '" + s + "' is not hybrid, param or geom");
+}
+
+int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
+    if (!canWriteMeshFormat(meshFormatFromPath(o.output)))
+        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj, .ply or .off)");
+    Tolerance eps1 = parseTolerance(o.eps1, "--eps1");
+    RemeshOptions options;
+    options.resampling.strategy = parseSampling(o.sampling);
+    if (o.maxLevel < 0 || o.maxLevel > 12) throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
+    options.maxLevel = o.maxLevel;
+
+    Progress progress(ctx.quiet);
+    progress.stage("reading " + o.input);
+    ImportedMesh imported = readMeshFile(o.input);
+    progress.stage("cleaning");
+    CleanReport report;
+    TriangleMesh mesh = cleanMesh(imported.mesh, CleanOptions{}, report);
+    if (!report.refusal.empty()) throwMeshError(o.input + ": " + report.refusal);
+    const double diagonal = surfaceBoundingBox(mesh).diagonal();
+    options.epsilon1 = eps1.absolute(diagonal);
+    if (!(options.epsilon1 > 0)) throw Error(ErrorKind::Usage, "--eps1 must be positive");
+
+    RemeshResult r = remeshMesh(mesh, options, [&](const std::string& name) { progress.stage(name); });
+    progress.stage("writing " + o.output);
+    writeMeshFile(o.output, r.remesh.mesh);
+    if (!o.debugDir.empty()) {
+        progress.stage("writing debug stages to " + o.debugDir);
+        writeDebugStages(o.debugDir, r);
+    }
+    progress.done();
+
+    const BaseComplexStats& bs = r.base.stats;
+    if (!o.statsPath.empty()) {
+        nlohmann::json j;
+        j["input"] = o.input;
+        j["input_faces"] = mesh.triangles.size();
+        j["tiles"] = bs.tiles;
+        j["base_faces"] = r.base.parametrization.base.faces.size();
+        j["base_vertices"] = r.base.parametrization.base.vertexCount();
+        j["level"] = r.remesh.level();
+        j["remesh_faces"] = r.remesh.mesh.triangles.size();
+        j["remesh_vertices"] = r.remesh.mesh.positions.size();
+        j["eps1_requested"] = options.epsilon1;
+        j["eps1_achieved"] = r.error.maxError;
+        j["error_per_level"] = r.errorPerLevel;
+        j["diagonal"] = diagonal;
+        j["sampling"] = o.sampling;
+        j["refinement_levels"] = bs.refinementLevels;
+        j["straightened_edges"] = bs.straightened;
+        j["straightening_skipped"] = bs.straighteningSkipped;
+        j["harmonic_maps"] = bs.harmonicMaps;
+        j["weight_fallbacks"] = bs.weightFallbacks;
+        j["used_trivial_base"] = bs.usedTrivial;
+        if (bs.usedTrivial) j["fallback_reason"] = bs.fallbackReason;
+        j["error_points_evaluated"] = r.error.pointsEvaluated;
+        AreaSpread spread = triangleAreaSpread(r.remesh.mesh);
+        j["area_spread"] = {{"min_over_mean", spread.min}, {"max_over_mean", spread.max},
+                            {"stddev_over_mean", spread.stddev}};
+        nlohmann::json seconds;
+        for (const auto& [name, s] : r.seconds) seconds[name] = s;
+        j["seconds"] = seconds;
+        j["peak_memory_bytes"] = peakMemoryBytes();
+        std::ofstream f(o.statsPath);
+        f << j.dump(2) << "\n";
+        if (!f) throwIoError(o.statsPath, "write failed");
+    }
+    if (!ctx.quiet) {
+        std::fprintf(stderr, "%s: %u tiles, %zu base faces, level %d, %zu faces; error %.6g <= eps1 %.6g (%.4g%% of diagonal)%s\n",
+                     o.output.c_str(), bs.tiles, r.base.parametrization.base.faces.size(), r.remesh.level(),
+                     r.remesh.mesh.triangles.size(), r.error.maxError, options.epsilon1,
+                     100.0 * r.error.maxError / diagonal, bs.usedTrivial ? " [trivial base: original mesh]" : "");
+    }
+    return 0;
+}
+
+} // namespace
+
+void addRemeshCommand(CLI::App& app, Context& ctx) {
+    auto o = std::make_shared<RemeshCommandOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "remesh", "Remesh to subdivision connectivity within eps1 (Eck et al. 1995, sections 3-7).\n"
+                  "OUT is the remesh M^J (.obj .ply .off); its L-infinity distance to the cleaned input is at\n"
+                  "most eps1, measured exactly over the overlay of both meshes.");
+    cmd->add_option("input", o->input, "Input mesh file")->required();
+    cmd->add_option("output", o->output, "Remesh output file")->required();
+    cmd->add_option("--eps1", o->eps1, "Remeshing tolerance: absolute, or % of the bounding-box diagonal")
+        ->default_str("0.5%");
+    cmd->add_option("--sampling", o->sampling, "Knot placement: hybrid, param or geom")->default_str("hybrid");
+    cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
+    cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
+    cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");
+    cmd->callback([o, &ctx] { ctx.exitCode = runRemesh(*o, ctx); });
+}
+
+} // namespace mrmesh::cli
