@@ -1,0 +1,113 @@
+// `mrmesh remesh` end to end, checked with the independent `mrmesh compare` and `check`.
+#include "support/RunCli.h"
+#include "support/SharedMeshes.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace mrmesh::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tempDir() {
+    fs::path d = fs::temp_directory_path() / ("mrmesh_remesh_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+    std::ifstream f(p);
+    return nlohmann::json::parse(f);
+}
+
+// Remeshes `input`, then checks every promise of the remesh against independent measurements.
+void checkRemesh(const std::string& input, const std::string& eps1, const std::string& sampling) {
+    INFO(input << " eps1=" << eps1 << " sampling=" << sampling);
+    fs::path out = tempDir() / ("remesh_" + sampling + ".ply"), stats = tempDir() / "stats.json";
+    CliResult r = runCli({"remesh", input, out.string(), "--eps1", eps1, "--sampling", sampling, "--stats",
+                          stats.string(), "--quiet"});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    nlohmann::json s = readJson(stats);
+    for (const char* key : {"tiles", "base_faces", "level", "eps1_requested", "eps1_achieved", "diagonal", "seconds",
+                            "peak_memory_bytes"})
+        CHECK(s.contains(key));
+    CHECK(s["seconds"].contains("total"));
+    const double achieved = s["eps1_achieved"], requested = s["eps1_requested"];
+    CHECK(achieved <= requested);
+    CHECK(s["used_trivial_base"] == false);
+
+    // Subdivision connectivity: r·4^J faces.
+    const long long level = s["level"], baseFaces = s["base_faces"];
+    CHECK(s["remesh_faces"].get<long long>() == baseFaces << (2 * level));
+
+    // Same topology as the input, as `check` sees both.
+    nlohmann::json in = nlohmann::json::parse(runCli({"check", input, "--json"}).out);
+    CliResult rc = runCli({"check", out.string(), "--json"});
+    REQUIRE(rc.exitCode == 0);
+    nlohmann::json re = nlohmann::json::parse(rc.out);
+    CHECK(re["components"] == in["components"]);
+    CHECK(re["boundary_loops"] == in["boundary_loops"]);
+    CHECK(re["genus"] == in["genus"]);
+    CHECK(re["faces"] == s["remesh_faces"]);
+
+    // The exact bound is a parametric L∞ distance, which bounds the Hausdorff distance; the
+    // sampled Hausdorff distance bounds it from below. So measured <= achieved, to rounding.
+    CliResult c = runCli({"compare", input, out.string(), "--json", "--samples", "200000"});
+    REQUIRE(c.exitCode == 0);
+    nlohmann::json d = nlohmann::json::parse(c.out);
+    CHECK(d["hausdorff"].get<double>() <= achieved * (1 + 1e-9) + 1e-12 * s["diagonal"].get<double>());
+    // And the bound is not vacuous: the measured distance is a good share of it.
+    CHECK(d["hausdorff"].get<double>() >= 0.2 * achieved);
+}
+
+} // namespace
+
+TEST_CASE("remeshSampleMeshesMeetEpsilonOneUnderIndependentMeasurement") {
+    checkRemesh((sourceDir() / "data" / "cat_head.obj").string(), "1%", "hybrid");
+    checkRemesh((sourceDir() / "data" / "spot.obj").string(), "0.5%", "hybrid");
+}
+
+TEST_CASE("remeshEverySamplingStrategyMeetsEpsilonOne") {
+    for (const char* sampling : {"param", "geom", "hybrid"})
+        checkRemesh((sourceDir() / "data" / "spot.obj").string(), "1%", sampling);
+}
+
+TEST_CASE("remeshSharedMeshesOfEveryGenusAndWithBoundaries") {
+    for (const char* name : {"holes3.off", "fertility.off", "torus.obj", "double_torus.obj", "camelhead.off"}) {
+        std::string path = requireSharedMesh(name);
+        if (path.empty()) return;
+        checkRemesh(path, "1%", "hybrid");
+    }
+}
+
+TEST_CASE("remeshWritesEveryDebugStage") {
+    fs::path dir = tempDir() / "debug";
+    CliResult r = runCli({"remesh", (sourceDir() / "data" / "cat_head.obj").string(), (tempDir() / "c.obj").string(),
+                          "--eps1", "2%", "--debug-dir", dir.string(), "--quiet"});
+    REQUIRE(r.exitCode == 0);
+    for (const char* stage :
+         {"1b_tiles.ply", "1c_initial_paths.ply", "1d_straightened.ply", "1e_base_mesh.ply", "1f_remesh.ply"}) {
+        INFO(stage);
+        CliResult c = runCli({"check", (dir / stage).string(), "--json"});
+        CHECK(c.exitCode != 2); // a readable PLY (the path stages add loose line vertices)
+    }
+}
+
+TEST_CASE("remeshRefusesAnUnreachableToleranceWithExitOne") {
+    CliResult r = runCli({"remesh", (sourceDir() / "data" / "spot.obj").string(), (tempDir() / "x.ply").string(),
+                          "--eps1", "0.0001%", "--max-level", "2"});
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("cannot be met") != std::string::npos);
+}
+
+TEST_CASE("remeshUsageErrorsExitTwo") {
+    std::string spot = (sourceDir() / "data" / "spot.obj").string();
+    CHECK(runCli({"remesh", spot, (tempDir() / "x.ply").string(), "--sampling", "fancy"}).exitCode == 2);
+    CHECK(runCli({"remesh", spot, (tempDir() / "x.ply").string(), "--eps1", "-1"}).exitCode == 2);
+    CHECK(runCli({"remesh", spot, (tempDir() / "x.stl").string()}).exitCode == 2);
+}
