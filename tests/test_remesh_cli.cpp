@@ -111,3 +111,57 @@ TEST_CASE("remeshUsageErrorsExitTwo") {
     CHECK(runCli({"remesh", spot, (tempDir() / "x.ply").string(), "--eps1", "-1"}).exitCode == 2);
     CHECK(runCli({"remesh", spot, (tempDir() / "x.stl").string()}).exitCode == 2);
 }
+
+namespace {
+
+std::string writeObj(const std::string& name, const std::string& text) {
+    fs::path p = tempDir() / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+} // namespace
+
+TEST_CASE("remeshTinyInputsAreTheirOwnBaseComplexAndExact") {
+    const std::pair<const char*, const char*> inputs[] = {
+        {"tetrahedron.obj", "v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n"},
+        {"triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"},
+        {"needles.obj", "v 0 0 0\nv 1 0 0\nv 0.5 0.000001 0\nv 0.5 1 0\nf 1 2 3\nf 1 3 4\nf 3 2 4\n"},
+    };
+    for (auto [name, text] : inputs) {
+        INFO(name);
+        fs::path stats = tempDir() / "tiny.json";
+        CliResult r = runCli({"remesh", writeObj(name, text), (tempDir() / "tiny.ply").string(), "--eps1", "0.5%",
+                              "--stats", stats.string(), "--quiet"});
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        nlohmann::json s = readJson(stats);
+        CHECK(s["used_trivial_base"] == true);
+        CHECK(s["level"] == 0);
+        CHECK(s["eps1_achieved"].get<double>() == 0.0);
+    }
+}
+
+TEST_CASE("remeshNearDuplicateSeamWorksOrFailsCleanly") {
+    // A 12x12 grid whose middle column is duplicated 1e-9 away: two sheets along a hairline
+    // crack, the shape an unwelded scan seam has.
+    std::string obj;
+    const int n = 12;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) obj += "v " + std::to_string(i / double(n)) + " " + std::to_string(j / double(n)) + " 0\n";
+    const int base = (n + 1) * (n + 1);
+    for (int j = 0; j <= n; ++j) obj += "v " + std::to_string(0.5 + 1e-9) + " " + std::to_string(j / double(n)) + " 0\n";
+    auto id = [&](int i, int j) { return j * (n + 1) + i + 1; };
+    auto right = [&](int i, int j) { return i == n / 2 ? base + j + 1 : id(i, j); };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            auto v = [&](int a, int b) { return std::to_string(i >= n / 2 ? right(a, b) : id(a, b)); };
+            obj += "f " + v(i, j) + " " + v(i + 1, j) + " " + v(i + 1, j + 1) + "\n";
+            obj += "f " + v(i, j) + " " + v(i + 1, j + 1) + " " + v(i, j + 1) + "\n";
+        }
+    CliResult r = runCli({"remesh", writeObj("seam.obj", obj), (tempDir() / "seam.ply").string(), "--eps1", "1%",
+                          "--max-level", "5", "--quiet"});
+    INFO(r.err);
+    CHECK((r.exitCode == 0 || r.exitCode == 1));
+    if (r.exitCode == 1) CHECK(!r.err.empty());
+}

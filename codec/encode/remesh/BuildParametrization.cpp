@@ -131,6 +131,12 @@ BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseCom
     } catch (const Error& e) {
         trivial(std::string("base complex construction failed: ") + e.what());
     }
+    // A coarse input (a tetrahedron, a few CAD triangles) is a better base complex than any
+    // tiling of its refinement: its J = 0 remesh is exact, while a harmonic chart across its
+    // sharp cones and boundary corners converges slowly under subdivision.
+    if (!s.usedTrivial && options.preferInputWhenCoarser && cleaned.faceCount() <= s.baseFaces)
+        trivial("the input has no more faces (" + std::to_string(cleaned.faceCount()) +
+                ") than the tiled base complex (" + std::to_string(s.baseFaces) + "): it is its own base complex");
     s.meshVertices = out.parametrization.mesh.vertexCount();
     s.meshFaces = out.parametrization.mesh.faceCount();
     s.secondsTotal = secondsSince(start);

@@ -26,6 +26,8 @@ struct BaseComplexOptions {
     std::uint32_t straightenPasses = 1;
     HarmonicMapOptions harmonic;   // §6 region maps (and §5.2 maps, via delaunay / straightening)
     bool fallbackToTrivial = true; // otherwise a failing stage throws its Error(Mesh)
+    // Use M itself as K⁰ when it has no more faces than the tiled base complex.
+    bool preferInputWhenCoarser = true;
     bool validate = true;          // run validateParametrization on the result
 };
 
