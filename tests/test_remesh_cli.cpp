@@ -85,6 +85,15 @@ TEST_CASE("remeshSharedMeshesOfEveryGenusAndWithBoundaries") {
     }
 }
 
+TEST_CASE("remeshOpenMeshesAndSeveralComponents") {
+    // face.obj: one boundary loop; Avocado: two components; teapot: four components with holes.
+    for (const char* name : {"face.obj", "gltf_Avocado/Avocado.gltf", "teapot.obj"}) {
+        std::string path = requireSharedMesh(name);
+        if (path.empty()) return;
+        checkRemesh(path, "1%", "hybrid");
+    }
+}
+
 TEST_CASE("remeshWritesEveryDebugStage") {
     fs::path dir = tempDir() / "debug";
     CliResult r = runCli({"remesh", (sourceDir() / "data" / "cat_head.obj").string(), (tempDir() / "c.obj").string(),
