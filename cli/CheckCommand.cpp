@@ -63,7 +63,8 @@ void printHuman(const nlohmann::json& j) {
     bool any = false;
     for (auto& [name, count] : j["repairs"].items())
         if (count.get<std::uint64_t>() > 0) {
-            std::printf("  %-15s %llu %s\n", any ? "" : "repairs:", (unsigned long long)count.get<std::uint64_t>(),
+            std::printf("  %-15s %llu %s\n",
+                        any ? "" : "repairs:", (unsigned long long)count.get<std::uint64_t>(),
                         label(name).c_str());
             any = true;
         }
@@ -71,8 +72,10 @@ void printHuman(const nlohmann::json& j) {
     std::printf("  components:     %llu\n", (unsigned long long)j["components"]);
     std::printf("  boundary loops: %llu\n", (unsigned long long)j["boundary_loops"]);
     std::printf("  euler:          %lld\n", (long long)j["euler_characteristic"]);
-    if (j["genus"].is_null()) std::printf("  genus:          undefined\n");
-    else std::printf("  genus:          %lld\n", (long long)j["genus"]);
+    if (j["genus"].is_null())
+        std::printf("  genus:          undefined\n");
+    else
+        std::printf("  genus:          %lld\n", (long long)j["genus"]);
     const auto& comps = j["component_details"];
     if (comps.size() > 1) {
         std::size_t shown = std::min<std::size_t>(comps.size(), 20);
@@ -81,15 +84,18 @@ void printHuman(const nlohmann::json& j) {
             std::printf("    component %zu: %llu vertices, %llu faces, %llu loops, genus %s\n", i,
                         (unsigned long long)c["vertices"], (unsigned long long)c["faces"],
                         (unsigned long long)c["boundary_loops"],
-                        c["genus"].is_null() ? "undefined" : std::to_string(c["genus"].get<long long>()).c_str());
+                        c["genus"].is_null() ? "undefined"
+                                             : std::to_string(c["genus"].get<long long>()).c_str());
         }
         if (shown < comps.size()) std::printf("    ... %zu more components\n", comps.size() - shown);
     }
     std::printf("  manifold:       %s\n", yes(j["manifold"]));
     std::printf("  orientable:     %s\n", yes(j["orientable"]));
     std::printf("  diagonal:       %.9g\n", j["diagonal"].get<double>());
-    if (j["ok"]) std::printf("  result:         ok, the encoder can take this mesh\n");
-    else std::printf("  result:         refused: %s\n", j["reason"].get<std::string>().c_str());
+    if (j["ok"])
+        std::printf("  result:         ok, the encoder can take this mesh\n");
+    else
+        std::printf("  result:         refused: %s\n", j["reason"].get<std::string>().c_str());
 }
 
 int runCheck(const CheckOptions& o, const Context& ctx) {
@@ -148,8 +154,10 @@ int runCheck(const CheckOptions& o, const Context& ctx) {
     j["ok"] = ok;
     j["reason"] = ok ? nlohmann::json(nullptr) : nlohmann::json(reason);
 
-    if (o.json) std::cout << j.dump(2) << "\n";
-    else if (!ctx.quiet) printHuman(j);
+    if (o.json)
+        std::cout << j.dump(2) << "\n";
+    else if (!ctx.quiet)
+        printHuman(j);
     if (!ok) std::fprintf(stderr, "mrmesh: %s: %s\n", o.input.c_str(), reason.c_str());
     return ok ? 0 : 1;
 }
@@ -158,15 +166,17 @@ int runCheck(const CheckOptions& o, const Context& ctx) {
 
 void addCheckCommand(CLI::App& app, Context& ctx) {
     auto o = std::make_shared<CheckOptions>();
-    CLI::App* cmd = app.add_subcommand("check", "Read and clean a mesh, then report its topology.\n"
-                                                "Exit 0 when the cleaned mesh is a manifold, orientable triangle "
-                                                "mesh the encoder can take, 1 otherwise (reason on stderr).");
+    CLI::App* cmd =
+        app.add_subcommand("check", "Read and clean a mesh, then report its topology.\n"
+                                    "Exit 0 when the cleaned mesh is a manifold, orientable triangle "
+                                    "mesh the encoder can take, 1 otherwise (reason on stderr).");
     cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl .gltf .glb .drc)")->required();
     cmd->add_flag("--json", o->json, "Print one JSON object on stdout");
     cmd->add_option("--weld-tolerance", o->weldTolerance,
                     "Also weld vertices closer than this (absolute, or % of the diagonal)")
         ->default_str("0");
-    cmd->add_flag("--no-repair", o->noRepair, "Refuse non-manifold edges and vertices instead of repairing them");
+    cmd->add_flag("--no-repair", o->noRepair,
+                  "Refuse non-manifold edges and vertices instead of repairing them");
     cmd->add_flag("--keep-orientation", o->keepOrientation,
                   "Do not flip closed components to face outward (consistency is still enforced)");
     cmd->callback([o, &ctx] { ctx.exitCode = runCheck(*o, ctx); });

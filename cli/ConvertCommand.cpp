@@ -34,8 +34,8 @@ int runConvert(const ConvertOptions& o, const Context& ctx) {
     writeMeshFile(o.output, mesh);
     progress.done();
     if (!ctx.quiet)
-        std::fprintf(stderr, "wrote %s: %zu vertices, %zu triangles\n", o.output.c_str(), mesh.positions.size(),
-                     mesh.triangles.size());
+        std::fprintf(stderr, "wrote %s: %zu vertices, %zu triangles\n", o.output.c_str(),
+                     mesh.positions.size(), mesh.triangles.size());
     return 0;
 }
 
@@ -43,10 +43,11 @@ int runConvert(const ConvertOptions& o, const Context& ctx) {
 
 void addConvertCommand(CLI::App& app, Context& ctx) {
     auto o = std::make_shared<ConvertOptions>();
-    CLI::App* cmd = app.add_subcommand("convert", "Convert a mesh between formats (by extension).\n"
-                                                  "Reads .obj .ply .off .stl .gltf .glb .drc; writes .obj .ply .off.\n"
-                                                  "glTF: every triangle primitive of the default scene, node "
-                                                  "transforms applied, merged into one mesh (materials dropped).");
+    CLI::App* cmd =
+        app.add_subcommand("convert", "Convert a mesh between formats (by extension).\n"
+                                      "Reads .obj .ply .off .stl .gltf .glb .drc; writes .obj .ply .off.\n"
+                                      "glTF: every triangle primitive of the default scene, node "
+                                      "transforms applied, merged into one mesh (materials dropped).");
     cmd->add_option("input", o->input, "Input mesh file")->required();
     cmd->add_option("output", o->output, "Output mesh file")->required();
     cmd->add_flag("--clean", o->clean, "Run the cleaning pass (weld, drop degenerate faces, repair) first");

@@ -7,7 +7,9 @@ namespace mrmesh::cli {
 
 Progress::Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
 
-Progress::~Progress() { done(); }
+Progress::~Progress() {
+    done();
+}
 
 void Progress::stage(const std::string& name) {
     done();

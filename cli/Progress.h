@@ -8,13 +8,13 @@
 namespace mrmesh::cli {
 
 class Progress {
-public:
+  public:
     explicit Progress(bool quiet);
     ~Progress();
     void stage(const std::string& name);
     void done();
 
-private:
+  private:
     bool enabled_;
     bool open_ = false;
     std::string name_;

@@ -92,7 +92,8 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     Tolerance eps1 = parseTolerance(o.eps1, "--eps1");
     RemeshOptions options;
     options.resampling.strategy = parseSampling(o.sampling);
-    if (o.maxLevel < 0 || o.maxLevel > 12) throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
+    if (o.maxLevel < 0 || o.maxLevel > 12)
+        throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
     options.maxLevel = o.maxLevel;
 
     Progress progress(ctx.quiet);
@@ -140,7 +141,8 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
         if (bs.usedTrivial) j["fallback_reason"] = bs.fallbackReason;
         j["error_points_evaluated"] = r.error.pointsEvaluated;
         AreaSpread spread = triangleAreaSpread(r.remesh.mesh);
-        j["area_spread"] = {{"min_over_mean", spread.min}, {"max_over_mean", spread.max},
+        j["area_spread"] = {{"min_over_mean", spread.min},
+                            {"max_over_mean", spread.max},
                             {"stddev_over_mean", spread.stddev}};
         nlohmann::json seconds;
         for (const auto& [name, s] : r.seconds) seconds[name] = s;
@@ -151,10 +153,13 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
         if (!f) throwIoError(o.statsPath, "write failed");
     }
     if (!ctx.quiet) {
-        std::fprintf(stderr, "%s: %u tiles, %zu base faces, level %d, %zu faces; error %.6g <= eps1 %.6g (%.4g%% of diagonal)%s\n",
+        std::fprintf(stderr,
+                     "%s: %u tiles, %zu base faces, level %d, %zu faces; error %.6g <= eps1 %.6g (%.4g%% of "
+                     "diagonal)%s\n",
                      o.output.c_str(), bs.tiles, r.base.parametrization.base.faces.size(), r.remesh.level(),
                      r.remesh.mesh.triangles.size(), r.error.maxError, options.epsilon1,
-                     100.0 * r.error.maxError / diagonal, bs.usedTrivial ? " [trivial base: original mesh]" : "");
+                     100.0 * r.error.maxError / diagonal,
+                     bs.usedTrivial ? " [trivial base: original mesh]" : "");
     }
     return 0;
 }
@@ -164,14 +169,16 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
 void addRemeshCommand(CLI::App& app, Context& ctx) {
     auto o = std::make_shared<RemeshCommandOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "remesh", "Remesh to subdivision connectivity within eps1 (Eck et al. 1995, sections 3-7).\n"
-                  "OUT is the remesh M^J (.obj .ply .off); its L-infinity distance to the cleaned input is at\n"
-                  "most eps1, measured exactly over the overlay of both meshes.");
+        "remesh",
+        "Remesh to subdivision connectivity within eps1 (Eck et al. 1995, sections 3-7).\n"
+        "OUT is the remesh M^J (.obj .ply .off); its L-infinity distance to the cleaned input is at\n"
+        "most eps1, measured exactly over the overlay of both meshes.");
     cmd->add_option("input", o->input, "Input mesh file")->required();
     cmd->add_option("output", o->output, "Remesh output file")->required();
     cmd->add_option("--eps1", o->eps1, "Remeshing tolerance: absolute, or % of the bounding-box diagonal")
         ->default_str("0.5%");
-    cmd->add_option("--sampling", o->sampling, "Knot placement: hybrid, param or geom")->default_str("hybrid");
+    cmd->add_option("--sampling", o->sampling, "Knot placement: hybrid, param or geom")
+        ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");

@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
     cli::addCompareCommand(app, ctx);
     cli::addRemeshCommand(app, ctx);
 
-
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -12,7 +12,8 @@ MeshFileFormat meshFormatFromPath(std::string_view path) {
     if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
         return MeshFileFormat::Unknown;
     std::string ext(path.substr(dot + 1));
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == "obj") return MeshFileFormat::Obj;
     if (ext == "ply") return MeshFileFormat::Ply;
     if (ext == "off") return MeshFileFormat::Off;
@@ -23,7 +24,9 @@ MeshFileFormat meshFormatFromPath(std::string_view path) {
     return MeshFileFormat::Unknown;
 }
 
-bool canReadMeshFormat(MeshFileFormat format) { return format != MeshFileFormat::Unknown; }
+bool canReadMeshFormat(MeshFileFormat format) {
+    return format != MeshFileFormat::Unknown;
+}
 
 bool canWriteMeshFormat(MeshFileFormat format) {
     return format == MeshFileFormat::Obj || format == MeshFileFormat::Ply || format == MeshFileFormat::Off;

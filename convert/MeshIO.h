@@ -35,8 +35,10 @@ ImportedMesh readObj(std::span<const std::uint8_t> bytes, const std::string& nam
 ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& name);
 ImportedMesh readOff(std::span<const std::uint8_t> bytes, const std::string& name);
 ImportedMesh readStl(std::span<const std::uint8_t> bytes, const std::string& name);
-ImportedMesh readGltf(std::span<const std::uint8_t> bytes, const std::string& name, const std::string& baseDir);
-ImportedMesh readGlb(std::span<const std::uint8_t> bytes, const std::string& name, const std::string& baseDir);
+ImportedMesh readGltf(std::span<const std::uint8_t> bytes, const std::string& name,
+                      const std::string& baseDir);
+ImportedMesh readGlb(std::span<const std::uint8_t> bytes, const std::string& name,
+                     const std::string& baseDir);
 ImportedMesh readDrc(std::span<const std::uint8_t> bytes, const std::string& name);
 
 } // namespace mrmesh

@@ -24,9 +24,9 @@ using Rgb = std::array<std::uint8_t, 3>;
 // MeshLab and CloudCompare display. Positions are float: these files are for viewing.
 struct ColoredMesh {
     TriangleMesh mesh;
-    std::vector<Rgb> faceColors;                    // one per triangle, or empty (grey)
-    std::vector<std::array<VertexId, 2>> edges;     // segments between mesh vertices
-    std::vector<Rgb> edgeColors;                    // one per edge, or empty (black)
+    std::vector<Rgb> faceColors;                // one per triangle, or empty (grey)
+    std::vector<std::array<VertexId, 2>> edges; // segments between mesh vertices
+    std::vector<Rgb> edgeColors;                // one per edge, or empty (black)
 };
 std::vector<std::uint8_t> encodeColoredPly(const ColoredMesh& mesh);
 

@@ -14,8 +14,12 @@ void throwParseError(const std::string& file, const std::string& what) {
     throw Error(ErrorKind::Parse, file + ": " + what);
 }
 
-void throwIoError(const std::string& file, const std::string& what) { throw Error(ErrorKind::Io, file + ": " + what); }
+void throwIoError(const std::string& file, const std::string& what) {
+    throw Error(ErrorKind::Io, file + ": " + what);
+}
 
-void throwMeshError(const std::string& what) { throw Error(ErrorKind::Mesh, what); }
+void throwMeshError(const std::string& what) {
+    throw Error(ErrorKind::Mesh, what);
+}
 
 } // namespace mrmesh

@@ -16,17 +16,18 @@ enum class ErrorKind {
 };
 
 class Error : public std::runtime_error {
-public:
+  public:
     Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
     ErrorKind kind() const { return kind_; }
     int exitCode() const { return kind_ == ErrorKind::Mesh ? 1 : 2; }
 
-private:
+  private:
     ErrorKind kind_;
 };
 
 // "FILE: byte N: WHAT" — a parse error that says where.
-[[noreturn]] void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset, const std::string& what);
+[[noreturn]] void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset,
+                                        const std::string& what);
 // "FILE: line N: WHAT"
 [[noreturn]] void throwParseErrorAtLine(const std::string& file, std::uint64_t line, const std::string& what);
 // "FILE: WHAT"

@@ -29,14 +29,19 @@ HalfedgeMesh::HalfedgeMesh(const TriangleMesh& mesh) : triangles_(mesh.triangles
     struct Key {
         VertexId lo, hi;
         HalfedgeId h;
-        bool operator<(const Key& o) const { return lo != o.lo ? lo < o.lo : (hi != o.hi ? hi < o.hi : h < o.h); }
+        bool operator<(const Key& o) const {
+            return lo != o.lo ? lo < o.lo : (hi != o.hi ? hi < o.hi : h < o.h);
+        }
     };
     std::vector<Key> keys(nh);
     for (HalfedgeId h = 0; h < nh; ++h) {
         VertexId a = from(h), b = to(h);
         if (a >= nv || b >= nv)
-            throwMeshError("face " + std::to_string(h / 3) + " refers to a vertex beyond " + std::to_string(nv));
-        if (a == b) throwMeshError("degenerate face " + std::to_string(h / 3) + " repeats vertex " + std::to_string(a));
+            throwMeshError("face " + std::to_string(h / 3) + " refers to a vertex beyond " +
+                           std::to_string(nv));
+        if (a == b)
+            throwMeshError("degenerate face " + std::to_string(h / 3) + " repeats vertex " +
+                           std::to_string(a));
         keys[h] = {std::min(a, b), std::max(a, b), h};
     }
     std::sort(keys.begin(), keys.end());
@@ -76,14 +81,16 @@ HalfedgeMesh::HalfedgeMesh(const TriangleMesh& mesh) : triangles_(mesh.triangles
         for (std::uint32_t i = rowStart[v]; i < rowStart[v + 1]; ++i)
             if (opposite_[outgoing[i]] == kInvalidId) {
                 if (opposite_[start] == kInvalidId && start != outgoing[i])
-                    throwMeshError("vertex " + std::to_string(v) + " is on two boundary fans (non-manifold vertex)");
+                    throwMeshError("vertex " + std::to_string(v) +
+                                   " is on two boundary fans (non-manifold vertex)");
                 start = outgoing[i];
             }
         vertexHalfedge_[v] = start;
         std::uint32_t reached = 0;
         forEachOutgoing(v, [&](HalfedgeId) { ++reached; });
         if (reached != count)
-            throwMeshError("vertex " + std::to_string(v) + " joins several fans of faces (non-manifold vertex)");
+            throwMeshError("vertex " + std::to_string(v) +
+                           " joins several fans of faces (non-manifold vertex)");
     }
 
     faceComponent_.assign(triangles_.size(), kInvalidId);

@@ -16,7 +16,7 @@ namespace mrmesh {
 using HalfedgeId = std::uint32_t;
 
 class HalfedgeMesh {
-public:
+  public:
     HalfedgeMesh() = default;
     // Throws Error(Mesh) when the mesh is not a manifold oriented triangle mesh, naming the
     // first offending edge or vertex. Unreferenced vertices are allowed (they have no halfedge).
@@ -67,7 +67,7 @@ public:
     const std::vector<std::uint32_t>& faceComponents() const { return faceComponent_; }
     std::uint32_t componentCount() const { return componentCount_; }
 
-private:
+  private:
     std::vector<Triangle> triangles_;
     std::vector<HalfedgeId> opposite_;
     std::vector<HalfedgeId> vertexHalfedge_;

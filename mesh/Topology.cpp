@@ -19,7 +19,9 @@ struct EdgeUse {
     }
 };
 
-bool isDegenerate(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[2] == t[0]; }
+bool isDegenerate(const Triangle& t) {
+    return t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
+}
 
 } // namespace
 
@@ -61,7 +63,8 @@ MeshTopology analyzeTopology(const TriangleMesh& mesh) {
         while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
         std::size_t k = j - i;
         edgeRecords.push_back({uses[i].lo, uses[i].hi, uses[i].face});
-        if (k == 1) boundaryEdges.push_back({uses[i].lo, uses[i].hi, uses[i].face});
+        if (k == 1)
+            boundaryEdges.push_back({uses[i].lo, uses[i].hi, uses[i].face});
         else if (k == 2) {
             bool same = uses[i].forward == uses[i + 1].forward;
             if (same) ++topo.misorientedEdges;
@@ -172,7 +175,8 @@ MeshTopology analyzeTopology(const TriangleMesh& mesh) {
             for (int k = 0; k < 3; ++k) {
                 VertexId v = tris[f][k];
                 std::uint32_t root = corners.find(3 * f + k);
-                if (firstRoot[v] == kInvalidId) firstRoot[v] = root;
+                if (firstRoot[v] == kInvalidId)
+                    firstRoot[v] = root;
                 else if (firstRoot[v] != root && !counted[v]) {
                     counted[v] = 1;
                     ++topo.nonManifoldVertices;
@@ -192,8 +196,10 @@ MeshTopology analyzeTopology(const TriangleMesh& mesh) {
         topo.orientable = topo.orientable && c.orientable;
         if (c.orientable && topo.nonManifoldEdges == 0 && twiceGenus >= 0 && twiceGenus % 2 == 0)
             c.genus = twiceGenus / 2;
-        if (c.genus) genusSum += *c.genus;
-        else allGenus = false;
+        if (c.genus)
+            genusSum += *c.genus;
+        else
+            allGenus = false;
     }
     if (!topo.manifold()) allGenus = false;
     if (allGenus) topo.genus = genusSum;

@@ -20,7 +20,9 @@ fs::path tempDir() {
     return d;
 }
 
-std::string sample(const std::string& name) { return (sourceDir() / "data" / name).string(); }
+std::string sample(const std::string& name) {
+    return (sourceDir() / "data" / name).string();
+}
 
 std::string writeText(const std::string& name, const std::string& text) {
     fs::path p = tempDir() / name;
@@ -75,8 +77,8 @@ TEST_CASE("cliCheckRefusesMoebiusStripWithExitOne") {
         for (int s : {-1, 1}) {
             double w = 0.3 * s, tw = a / 2;
             obj += "v " + std::to_string((1 + w * std::cos(tw)) * std::cos(a)) + " " +
-                   std::to_string((1 + w * std::cos(tw)) * std::sin(a)) + " " + std::to_string(w * std::sin(tw)) +
-                   "\n";
+                   std::to_string((1 + w * std::cos(tw)) * std::sin(a)) + " " +
+                   std::to_string(w * std::sin(tw)) + "\n";
         }
     }
     for (int i = 0; i < n; ++i) {
@@ -100,7 +102,8 @@ TEST_CASE("cliCheckRefusesNanCoordinates") {
 }
 
 TEST_CASE("cliCheckMalformedFileExitsTwo") {
-    CliResult r = runCli({"check", writeText("bad.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\n")});
+    CliResult r =
+        runCli({"check", writeText("bad.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\n")});
     CHECK(r.exitCode == 2);
     CHECK(r.err.find("bad.ply") != std::string::npos);
 }
@@ -119,7 +122,8 @@ TEST_CASE("cliConvertRoundTripsThroughEveryWritableFormat") {
 }
 
 TEST_CASE("cliCompareMeshWithItselfIsZero") {
-    CliResult r = runCli({"compare", sample("cat_head.obj"), sample("cat_head.obj"), "--json", "--samples", "10000"});
+    CliResult r =
+        runCli({"compare", sample("cat_head.obj"), sample("cat_head.obj"), "--json", "--samples", "10000"});
     REQUIRE(r.exitCode == 0);
     auto j = nlohmann::json::parse(r.out);
     // A curved mesh against itself: each sample is a rounded point, so ~1e-16, not exactly 0.

@@ -11,7 +11,8 @@ using namespace mrmesh;
 TEST_CASE("coloredPlyReadsBackAsTheSameMesh") {
     ColoredMesh c;
     c.mesh = test::torus(8, 5);
-    for (std::size_t f = 0; f < c.mesh.triangles.size(); ++f) c.faceColors.push_back(paletteColor(std::uint32_t(f % 7)));
+    for (std::size_t f = 0; f < c.mesh.triangles.size(); ++f)
+        c.faceColors.push_back(paletteColor(std::uint32_t(f % 7)));
     c.edges = {{0, 1}, {1, 2}};
     std::vector<std::uint8_t> bytes = encodeColoredPly(c);
     ImportedMesh back = readPly(bytes, "colored.ply");

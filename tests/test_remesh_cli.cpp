@@ -33,8 +33,8 @@ void checkRemesh(const std::string& input, const std::string& eps1, const std::s
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
     nlohmann::json s = readJson(stats);
-    for (const char* key : {"tiles", "base_faces", "level", "eps1_requested", "eps1_achieved", "diagonal", "seconds",
-                            "peak_memory_bytes"})
+    for (const char* key : {"tiles", "base_faces", "level", "eps1_requested", "eps1_achieved", "diagonal",
+                            "seconds", "peak_memory_bytes"})
         CHECK(s.contains(key));
     CHECK(s["seconds"].contains("total"));
     const double achieved = s["eps1_achieved"], requested = s["eps1_requested"];
@@ -78,7 +78,8 @@ TEST_CASE("remeshEverySamplingStrategyMeetsEpsilonOne") {
 }
 
 TEST_CASE("remeshSharedMeshesOfEveryGenusAndWithBoundaries") {
-    for (const char* name : {"holes3.off", "fertility.off", "torus.obj", "double_torus.obj", "camelhead.off"}) {
+    for (const char* name :
+         {"holes3.off", "fertility.off", "torus.obj", "double_torus.obj", "camelhead.off"}) {
         std::string path = requireSharedMesh(name);
         if (path.empty()) return;
         checkRemesh(path, "1%", "hybrid");
@@ -96,11 +97,12 @@ TEST_CASE("remeshOpenMeshesAndSeveralComponents") {
 
 TEST_CASE("remeshWritesEveryDebugStage") {
     fs::path dir = tempDir() / "debug";
-    CliResult r = runCli({"remesh", (sourceDir() / "data" / "cat_head.obj").string(), (tempDir() / "c.obj").string(),
-                          "--eps1", "2%", "--debug-dir", dir.string(), "--quiet"});
+    CliResult r =
+        runCli({"remesh", (sourceDir() / "data" / "cat_head.obj").string(), (tempDir() / "c.obj").string(),
+                "--eps1", "2%", "--debug-dir", dir.string(), "--quiet"});
     REQUIRE(r.exitCode == 0);
-    for (const char* stage :
-         {"1b_tiles.ply", "1c_initial_paths.ply", "1d_straightened.ply", "1e_base_mesh.ply", "1f_remesh.ply"}) {
+    for (const char* stage : {"1b_tiles.ply", "1c_initial_paths.ply", "1d_straightened.ply",
+                              "1e_base_mesh.ply", "1f_remesh.ply"}) {
         INFO(stage);
         CliResult c = runCli({"check", (dir / stage).string(), "--json"});
         CHECK(c.exitCode != 2); // a readable PLY (the path stages add loose line vertices)
@@ -108,8 +110,8 @@ TEST_CASE("remeshWritesEveryDebugStage") {
 }
 
 TEST_CASE("remeshRefusesAnUnreachableToleranceWithExitOne") {
-    CliResult r = runCli({"remesh", (sourceDir() / "data" / "spot.obj").string(), (tempDir() / "x.ply").string(),
-                          "--eps1", "0.0001%", "--max-level", "2"});
+    CliResult r = runCli({"remesh", (sourceDir() / "data" / "spot.obj").string(),
+                          (tempDir() / "x.ply").string(), "--eps1", "0.0001%", "--max-level", "2"});
     CHECK(r.exitCode == 1);
     CHECK(r.err.find("cannot be met") != std::string::npos);
 }
@@ -140,8 +142,8 @@ TEST_CASE("remeshTinyInputsAreTheirOwnBaseComplexAndExact") {
     for (auto [name, text] : inputs) {
         INFO(name);
         fs::path stats = tempDir() / "tiny.json";
-        CliResult r = runCli({"remesh", writeObj(name, text), (tempDir() / "tiny.ply").string(), "--eps1", "0.5%",
-                              "--stats", stats.string(), "--quiet"});
+        CliResult r = runCli({"remesh", writeObj(name, text), (tempDir() / "tiny.ply").string(), "--eps1",
+                              "0.5%", "--stats", stats.string(), "--quiet"});
         INFO(r.err);
         REQUIRE(r.exitCode == 0);
         nlohmann::json s = readJson(stats);
@@ -157,9 +159,11 @@ TEST_CASE("remeshNearDuplicateSeamWorksOrFailsCleanly") {
     std::string obj;
     const int n = 12;
     for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) obj += "v " + std::to_string(i / double(n)) + " " + std::to_string(j / double(n)) + " 0\n";
+        for (int i = 0; i <= n; ++i)
+            obj += "v " + std::to_string(i / double(n)) + " " + std::to_string(j / double(n)) + " 0\n";
     const int base = (n + 1) * (n + 1);
-    for (int j = 0; j <= n; ++j) obj += "v " + std::to_string(0.5 + 1e-9) + " " + std::to_string(j / double(n)) + " 0\n";
+    for (int j = 0; j <= n; ++j)
+        obj += "v " + std::to_string(0.5 + 1e-9) + " " + std::to_string(j / double(n)) + " 0\n";
     auto id = [&](int i, int j) { return j * (n + 1) + i + 1; };
     auto right = [&](int i, int j) { return i == n / 2 ? base + j + 1 : id(i, j); };
     for (int j = 0; j < n; ++j)
@@ -168,8 +172,8 @@ TEST_CASE("remeshNearDuplicateSeamWorksOrFailsCleanly") {
             obj += "f " + v(i, j) + " " + v(i + 1, j) + " " + v(i + 1, j + 1) + "\n";
             obj += "f " + v(i, j) + " " + v(i + 1, j + 1) + " " + v(i, j + 1) + "\n";
         }
-    CliResult r = runCli({"remesh", writeObj("seam.obj", obj), (tempDir() / "seam.ply").string(), "--eps1", "1%",
-                          "--max-level", "5", "--quiet"});
+    CliResult r = runCli({"remesh", writeObj("seam.obj", obj), (tempDir() / "seam.ply").string(), "--eps1",
+                          "1%", "--max-level", "5", "--quiet"});
     INFO(r.err);
     CHECK((r.exitCode == 0 || r.exitCode == 1));
     if (r.exitCode == 1) CHECK(!r.err.empty());

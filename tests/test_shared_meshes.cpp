@@ -14,12 +14,12 @@ namespace {
 
 struct Expected {
     const char* file;
-    int exitCode;                       // 0 accepted, 1 refused
-    std::optional<long long> vertices;  // after cleaning, when the README fixes it
-    std::optional<long long> faces;     // after cleaning
+    int exitCode;                      // 0 accepted, 1 refused
+    std::optional<long long> vertices; // after cleaning, when the README fixes it
+    std::optional<long long> faces;    // after cleaning
     long long components;
     long long boundaryLoops;
-    std::optional<long long> genus;     // total
+    std::optional<long long> genus; // total
 };
 
 nlohmann::json check(const std::string& path, int expectedExit) {

@@ -77,7 +77,8 @@ TEST_CASE("topologyDetectsInconsistentOrientation") {
 }
 
 TEST_CASE("halfedgeMeshTurnsAroundEveryVertex") {
-    for (const TriangleMesh& m : {test::icosphere(1), test::torus(10, 6), test::disk(3, 10), test::twoComponents()}) {
+    for (const TriangleMesh& m :
+         {test::icosphere(1), test::torus(10, 6), test::disk(3, 10), test::twoComponents()}) {
         HalfedgeMesh h(m);
         CHECK(h.halfedgeCount() == 3 * m.triangles.size());
         std::vector<std::uint32_t> corners(m.positions.size(), 0);
@@ -115,7 +116,7 @@ TEST_CASE("halfedgeBoundaryLoopsAgreeWithTopology") {
     CHECK(h.componentCount() == 2);
     CHECK(h.valence(0) == 8);
     CHECK(h.isBoundaryVertex(17)); // first vertex of the outer ring (ring 3 of 3)
-    CHECK(h.valence(17) == 4); // three faces, four edges
+    CHECK(h.valence(17) == 4);     // three faces, four edges
     CHECK_FALSE(h.isBoundaryVertex(1));
     CHECK_FALSE(h.isBoundaryVertex(0));
 }

@@ -44,7 +44,8 @@ CliResult runCli(const std::vector<std::string>& args) {
         for (int i = 0; i < 2; ++i) {
             if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
             ssize_t n = read(fds[i].fd, buf, sizeof buf);
-            if (n > 0) (i == 0 ? r.out : r.err).append(buf, std::size_t(n));
+            if (n > 0)
+                (i == 0 ? r.out : r.err).append(buf, std::size_t(n));
             else {
                 close(fds[i].fd);
                 fds[i].fd = -1;

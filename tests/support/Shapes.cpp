@@ -29,8 +29,8 @@ TriangleMesh torus(int n, int m, double R, double r) {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < m; ++j) {
             double u = twoPi * i / n, v = twoPi * j / m;
-            t.positions.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                                   r * std::sin(v)});
+            t.positions.push_back(
+                {(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
         }
     auto id = [&](int i, int j) { return VertexId(((i + n) % n) * m + (j + m) % m); };
     for (int i = 0; i < n; ++i)
@@ -49,7 +49,9 @@ TriangleMesh disk(int rings, int segments) {
             double a = 2 * std::numbers::pi * s / segments, rad = double(k) / rings;
             d.positions.push_back({rad * std::cos(a), rad * std::sin(a), 0});
         }
-    auto id = [&](int k, int s) { return k == 0 ? VertexId(0) : VertexId(1 + (k - 1) * segments + (s % segments)); };
+    auto id = [&](int k, int s) {
+        return k == 0 ? VertexId(0) : VertexId(1 + (k - 1) * segments + (s % segments));
+    };
     for (int s = 0; s < segments; ++s) d.triangles.push_back({id(0, 0), id(1, s), id(1, s + 1)});
     for (int k = 1; k < rings; ++k)
         for (int s = 0; s < segments; ++s) {
@@ -75,11 +77,11 @@ TriangleMesh grid(int nx, int ny, double size) {
 TriangleMesh icosphere(int subdivisions, double radius) {
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
     TriangleMesh s;
-    s.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+    s.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    s.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                   {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (int level = 0; level < subdivisions; ++level) {
         std::map<std::pair<VertexId, VertexId>, VertexId> mid;
         auto midpoint = [&](VertexId a, VertexId b) {
@@ -118,7 +120,9 @@ TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b) {
     return m;
 }
 
-TriangleMesh twoComponents() { return merged(tetrahedron(), translated(cube(), {5, 0, 0})); }
+TriangleMesh twoComponents() {
+    return merged(tetrahedron(), translated(cube(), {5, 0, 0}));
+}
 
 TriangleMesh pinchedTetrahedra() {
     // The second tetrahedron is the first mirrored through vertex 0 = (1,1,1), sharing it.

@@ -9,7 +9,9 @@
 
 namespace mrmesh::test {
 
-inline std::filesystem::path sharedMeshesDir() { return MRMESH_SHARED_MESHES_DIR; }
+inline std::filesystem::path sharedMeshesDir() {
+    return MRMESH_SHARED_MESHES_DIR;
+}
 
 // The full path of a shared mesh, or an empty path (after printing MRMESH_SKIPPED) when absent.
 inline std::string requireSharedMesh(const std::string& name) {
@@ -21,7 +23,11 @@ inline std::string requireSharedMesh(const std::string& name) {
     return p.string();
 }
 
-inline std::filesystem::path sourceDir() { return MRMESH_SOURCE_DIR; }
-inline std::string cliPath() { return MRMESH_CLI_PATH; }
+inline std::filesystem::path sourceDir() {
+    return MRMESH_SOURCE_DIR;
+}
+inline std::string cliPath() {
+    return MRMESH_CLI_PATH;
+}
 
 } // namespace mrmesh::test

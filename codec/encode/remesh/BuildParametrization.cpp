@@ -136,7 +136,8 @@ BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseCom
     // sharp cones and boundary corners converges slowly under subdivision.
     if (!s.usedTrivial && options.preferInputWhenCoarser && cleaned.faceCount() <= s.baseFaces)
         trivial("the input has no more faces (" + std::to_string(cleaned.faceCount()) +
-                ") than the tiled base complex (" + std::to_string(s.baseFaces) + "): it is its own base complex");
+                ") than the tiled base complex (" + std::to_string(s.baseFaces) +
+                "): it is its own base complex");
     s.meshVertices = out.parametrization.mesh.vertexCount();
     s.meshFaces = out.parametrization.mesh.faceCount();
     s.secondsTotal = secondsSince(start);

@@ -28,7 +28,7 @@ struct BaseComplexOptions {
     bool fallbackToTrivial = true; // otherwise a failing stage throws its Error(Mesh)
     // Use M itself as K⁰ when it has no more faces than the tiled base complex.
     bool preferInputWhenCoarser = true;
-    bool validate = true;          // run validateParametrization on the result
+    bool validate = true; // run validateParametrization on the result
 };
 
 struct BaseComplexStats {

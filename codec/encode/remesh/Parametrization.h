@@ -19,8 +19,8 @@ using Barycentric = std::array<double, 3>;
 
 // The base complex K⁰: one vertex per node of the triangulation T₁…T_r, one face per region.
 struct BaseComplex {
-    std::vector<Triangle> faces;         // oriented like M
-    std::vector<VertexId> vertexOnMesh;  // the M' vertex each base vertex sits on
+    std::vector<Triangle> faces;        // oriented like M
+    std::vector<VertexId> vertexOnMesh; // the M' vertex each base vertex sits on
     std::size_t vertexCount() const { return vertexOnMesh.size(); }
 };
 

@@ -62,8 +62,9 @@ RemeshResult remeshMesh(const TriangleMesh& cleaned, const RemeshOptions& option
         result.errorPerLevel = std::move(choice.errorPerLevel);
     } catch (const Error& e) {
         if (e.kind() != ErrorKind::Mesh || maxLevel == options.maxLevel) throw;
-        throwMeshError(std::string(e.what()) + " (levels above " + std::to_string(maxLevel) + " would exceed " +
-                       std::to_string(options.maxRemeshFaces) + " faces; ε1 = " + lengthText(options.epsilon1) + ")");
+        throwMeshError(std::string(e.what()) + " (levels above " + std::to_string(maxLevel) +
+                       " would exceed " + std::to_string(options.maxRemeshFaces) +
+                       " faces; ε1 = " + lengthText(options.epsilon1) + ")");
     }
     result.seconds["resampling"] = secondsSince(t);
     result.seconds["total"] = secondsSince(start);

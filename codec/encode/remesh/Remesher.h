@@ -13,19 +13,19 @@
 namespace mrmesh {
 
 struct RemeshOptions {
-    double epsilon1 = 0;    // absolute length; must be > 0
-    int maxLevel = 7;       // J beyond this fails with Error(Mesh) when ε1 is not met
+    double epsilon1 = 0;                       // absolute length; must be > 0
+    int maxLevel = 7;                          // J beyond this fails with Error(Mesh) when ε1 is not met
     std::uint64_t maxRemeshFaces = 40'000'000; // r·4^J above this stops as "cannot meet ε1"
     ResamplingOptions resampling;              // strategy: hybrid by default (§7)
     BaseComplexOptions base;
 };
 
 struct RemeshResult {
-    BaseComplexBuild base;     // K⁰, ρ, tiles and the debug stages
-    Remesh remesh;             // K^J, its knots and M^J
-    RemeshErrorReport error;   // the exact L∞ error of M^J (§7.2)
+    BaseComplexBuild base;   // K⁰, ρ, tiles and the debug stages
+    Remesh remesh;           // K^J, its knots and M^J
+    RemeshErrorReport error; // the exact L∞ error of M^J (§7.2)
     std::vector<double> errorPerLevel;
-    double diagonal = 0;       // of M's bounding box
+    double diagonal = 0;                   // of M's bounding box
     std::map<std::string, double> seconds; // per stage, plus "total"
 };
 
