@@ -81,10 +81,33 @@ TEST_CASE("refinementRuleAsksForLevelsOnlyForCoarseMeshes") {
     CHECK(refinementLevelsForTiling(test::icosphere(3)) == 0);
     CHECK(minimumTilesForTopology(0, 0) == 4);
     CHECK(minimumTilesForTopology(1, 0) == 7);
-    CHECK(minimumTilesForTopology(0, 1) > minimumTilesForTopology(0, 0));
+    // A disk's smallest base complex is one triangle, an annulus's the six triangles between
+    // two triangular loops: three boundary tiles per loop and nothing more.
+    CHECK(minimumTilesForTopology(0, 1) == 3);
+    CHECK(minimumTilesForTopology(0, 2) == 6);
+    CHECK(minimumTilesForTopology(1, 1) > minimumTilesForTopology(1, 0));
     // After refining by the rule's levels, the rule asks for nothing more.
     TriangleMesh m = test::tetrahedron();
     std::uint32_t levels = refinementLevelsForTiling(m);
     for (std::uint32_t i = 0; i < levels; ++i) m = subdivideMidpoint(m).mesh;
     CHECK(refinementLevelsForTiling(m) == 0);
+}
+
+TEST_CASE("refinementRuleGivesShortBoundaryLoopsEnoughEdgesForThreeBoundaryTiles") {
+    TriangleMesh triangle;
+    triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.triangles = {{0, 1, 2}};
+    CHECK(boundaryLoopLengths(triangle) == std::vector<std::size_t>{3});
+    // Two levels are the least that give a triangle an interior vertex (where its three tiles
+    // must meet) and a loop of 12 edges, four for each boundary tile.
+    RefinementRule loopsOnly;
+    loopsOnly.facesPerTile = 1;
+    CHECK(refinementLevelsForTiling(triangle, loopsOnly) == 2);
+    TriangleMesh m = triangle;
+    for (int i = 0; i < 2; ++i) m = subdivideMidpoint(m).mesh;
+    CHECK(boundaryLoopLengths(m) == std::vector<std::size_t>{12});
+    CHECK(refinementLevelsForTiling(m, loopsOnly) == 0);
+    // A fine disk with a long loop asks for nothing.
+    CHECK(refinementLevelsForTiling(test::disk(16, 48)) == 0);
+    CHECK(boundaryLoopLengths(test::disk(16, 48)) == std::vector<std::size_t>{48});
 }

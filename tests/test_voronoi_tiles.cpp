@@ -291,9 +291,10 @@ void report(const std::string& name, const TiledMesh& t) {
 
 // Real meshes go through the documented caller path: tile, and after a failure refine with
 // midpoint subdivision and retry. Both the direct attempt and the final result are reported.
-void checkSharedMesh(const std::string& file) {
+// Returns the refined tiling (empty when the mesh is absent).
+RefinedTiling checkSharedMesh(const std::string& file) {
     std::string path = test::requireSharedMesh(file);
-    if (path.empty()) return;
+    if (path.empty()) return {};
     TriangleMesh m = test::readCleanMesh(path);
     TiledMesh direct = tile(m);
     report(file, direct);
@@ -305,6 +306,7 @@ void checkSharedMesh(const std::string& file) {
                  << r.tiling.tileCount() << " tiles, " << r.attempts << " attempts, " << seconds << " s");
     REQUIRE_FALSE(r.useOriginalAsBase);
     checkTiling(r.mesh, r.tiling);
+    return r;
 }
 
 } // namespace
@@ -427,24 +429,10 @@ TEST_CASE("voronoiTilesOfKitten") {
 TEST_CASE("voronoiTilesOfSpot") {
     checkSharedMesh("spot.obj");
 }
-// Known limitation: with 27 holes the site selection still ends in an unrepairable
-// configuration, even after one refinement. What must hold is the documented fallback: a clean
-// failure with a reason and the original mesh as the base complex, never a hang.
-TEST_CASE("voronoiTilesOfPlaneWithHolesSucceedOrFallBackToTheOriginalMesh") {
-    std::string path = test::requireSharedMesh("plane_holes.obj");
-    if (path.empty()) return;
-    TriangleMesh m = test::readCleanMesh(path);
-    RefinedTiling r = tileWithRefinement(m);
-    MESSAGE("plane_holes.obj: " << r.levels << " levels, " << r.tiling.tileCount() << " tiles, satisfied "
-                                << r.tiling.satisfied << ", reason: " << r.tiling.reason);
-    if (r.useOriginalAsBase) {
-        CHECK_FALSE(r.tiling.satisfied);
-        CHECK_FALSE(r.tiling.reason.empty());
-    } else {
-        checkTiling(r.mesh, r.tiling);
-    }
+// 27 holes of 12 edges: three boundary tiles seeded on each up front, one refinement.
+TEST_CASE("voronoiTilesOfPlaneWithHolesGiveEveryHoleItsBoundaryTiles") {
+    checkSharedMesh("plane_holes.obj");
 }
-
 // 75k faces: the paper's bunny size. The time is reported, not asserted (machines differ).
 TEST_CASE("voronoiTilesOfSubdividedKittenAtBunnySize") {
     std::string path = test::requireSharedMesh("kitten.obj");
@@ -459,4 +447,62 @@ TEST_CASE("voronoiTilesOfFace") {
 }
 TEST_CASE("voronoiTilesOfLowResolutionBunny") {
     checkSharedMesh("bunny_npm_lowres.obj");
+}
+// The paper's bunny (Table 2: 69,473 faces, 88 Voronoi tiles): tiled unrefined, with a tile
+// count of the same order, i.e. a coarse base complex.
+TEST_CASE("voronoiTilesOfScannedBunnyWithHolesNeedNoRefinement") {
+    RefinedTiling r = checkSharedMesh("bunny.ply");
+    if (r.mesh.triangles.empty()) return;
+    CHECK(r.levels == 0);
+    CHECK(r.tiling.tileCount() < 200);
+}
+TEST_CASE("voronoiTilesOfCamelHead") {
+    checkSharedMesh("camelhead.off");
+}
+TEST_CASE("voronoiTilesOfAlligator") {
+    checkSharedMesh("alligator.obj");
+}
+// Genus 1 with 16 round holes in a coarse CAD triangulation of sliver fans: needs the retries.
+TEST_CASE("voronoiTilesOfFeatureTypeWithSixteenHoles") {
+    checkSharedMesh("featuretype.stl");
+}
+// Single triangles, each its own component with a loop of three edges: refined first.
+TEST_CASE("voronoiTilesOfIsolatedTrianglesAfterRefinement") {
+    checkSharedMesh("draco_isolated_triangles.obj");
+}
+TEST_CASE("voronoiTilesOfTriangleSoupAfterRefinement") {
+    checkSharedMesh("soup.stl");
+}
+TEST_CASE("voronoiTilesOfCapsuleWithZeroAreaFacesRemoved") {
+    checkSharedMesh("capsule_zero_area.obj");
+}
+TEST_CASE("voronoiTilesOfSeveralTetrahedra") {
+    checkSharedMesh("draco_multiple_tetrahedrons.obj");
+}
+TEST_CASE("voronoiTilesOfTeapotComponents") {
+    checkSharedMesh("teapot.obj");
+}
+TEST_CASE("voronoiTilesOfAvocadoComponents") {
+    checkSharedMesh("gltf_Avocado/Avocado.gltf");
+}
+
+TEST_CASE("voronoiTilesSeedEveryBoundaryLoopWithThreeBoundarySites") {
+    TriangleMesh m = test::disk(16, 48);
+    HalfedgeMesh he(m);
+    VoronoiTiling vt = selectVoronoiTiles(he, m.positions);
+    checkTiling(m, vt);
+    // No interior first site for a component with boundary: the loop's seeds are its start.
+    CHECK(vt.sitesAdded.initial == 3);
+    std::uint32_t boundaryTiles = 0;
+    for (std::uint32_t t = 0; t < vt.tileCount(); ++t) boundaryTiles += vt.isBoundaryTile(t);
+    CHECK(boundaryTiles >= 3);
+}
+
+TEST_CASE("voronoiTilingWithBoundaryIsDeterministic") {
+    TriangleMesh m = test::grid(30, 30);
+    HalfedgeMesh he(m);
+    VoronoiTiling a = selectVoronoiTiles(he, m.positions), b = selectVoronoiTiles(he, m.positions);
+    CHECK(a.tileOfFace == b.tileOfFace);
+    CHECK(a.siteFace == b.siteFace);
+    CHECK(a.boundarySiteVertex == b.boundarySiteVertex);
 }

@@ -58,15 +58,61 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh) {
     return out;
 }
 
+std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh) {
+    // Boundary edges are the undirected edges used once; their connected components through
+    // shared vertices are the loops (two loops pinched at a vertex count as one: a lower bound
+    // on refinement, never more than needed).
+    std::vector<std::pair<VertexId, VertexId>> edges;
+    for (const Triangle& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) edges.push_back(std::minmax(t[k], t[(k + 1) % 3]));
+    std::sort(edges.begin(), edges.end());
+    std::vector<std::pair<VertexId, VertexId>> boundary;
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        if (j - i == 1) boundary.push_back(edges[i]);
+        i = j;
+    }
+    std::vector<VertexId> parent(mesh.positions.size());
+    for (VertexId v = 0; v < parent.size(); ++v) parent[v] = v;
+    auto root = [&](VertexId v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    for (const auto& [a, b] : boundary) {
+        VertexId ra = root(a), rb = root(b);
+        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+    std::vector<std::size_t> edgesAt(mesh.positions.size(), 0);
+    for (const auto& e : boundary) ++edgesAt[root(e.first)];
+    std::vector<std::size_t> lengths;
+    for (std::size_t n : edgesAt)
+        if (n > 0) lengths.push_back(n);
+    std::sort(lengths.begin(), lengths.end());
+    return lengths;
+}
+
 std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundaryLoops) {
-    std::uint32_t closed = 4;
-    if (genus > 0) closed = std::uint32_t(std::ceil((7.0 + std::sqrt(1.0 + 48.0 * double(genus))) / 2.0));
-    return closed + 3 * std::uint32_t(boundaryLoops);
+    // Each loop needs three boundary tiles of its own (a tile on two loops would share two cuts
+    // with the outside tile); a genus-0 surface with boundary needs no more: a disk is one base
+    // triangle, an annulus the six triangles between two triangular loops.
+    const std::uint32_t boundaryTiles = 3 * std::uint32_t(boundaryLoops);
+    if (genus <= 0) return boundaryLoops == 0 ? 4 : boundaryTiles;
+    const auto closed = std::uint32_t(std::ceil((7.0 + std::sqrt(1.0 + 48.0 * double(genus))) / 2.0));
+    return closed + boundaryTiles;
 }
 
 std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule) {
     MeshTopology topo = analyzeTopology(mesh);
     std::uint32_t levels = 0;
+    // Every level doubles each loop's edge count.
+    if (rule.minLoopEdges > 0) {
+        for (std::size_t n : boundaryLoopLengths(mesh)) {
+            std::uint32_t l = 0;
+            for (std::size_t e = n; e < rule.minLoopEdges && l < rule.maxLevels; e *= 2) ++l;
+            levels = std::max(levels, l);
+        }
+    }
     for (const ComponentTopology& c : topo.components) {
         std::uint64_t need =
             std::uint64_t(rule.facesPerTile) * minimumTilesForTopology(c.genus.value_or(0), c.boundaryLoops);

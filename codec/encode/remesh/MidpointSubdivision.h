@@ -7,8 +7,13 @@
 // When to refine (refinementLevelsForTiling): while some component has fewer than
 // facesPerTile faces per tile it must at least have, where that minimum is the smallest
 // triangulation of the component's type: 4 vertices for a sphere, ceil((7 + sqrt(1 + 48 g)) / 2)
-// (Heawood) for genus g, plus 3 per boundary loop. Also refine once more after a failed
-// site selection (RefinedTiling.h).
+// (Heawood) for genus g, plus 3 per boundary loop (only the 3 per loop for genus 0 with
+// boundary: a disk is a single base triangle). And while some boundary loop has fewer than
+// minLoopEdges edges: each of a loop's three boundary tiles needs a site vertex strictly inside
+// its cut with the outside tile, so at least two edges of it, and a little slack so that the
+// tiles have a choice; a single triangle (a loop of 3) thus gets two levels, which is also the
+// least that gives it an interior vertex for the corner where its three tiles meet. Also
+// refine once more after a failed site selection (RefinedTiling.h).
 #pragma once
 
 #include "mesh/TriangleMesh.h"
@@ -31,12 +36,16 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh);
 
 struct RefinementRule {
     std::uint32_t facesPerTile = 16;
-    std::uint32_t maxLevels = 4;   // for coarse inputs; each level multiplies the face count by 4
-    std::uint32_t retryLevels = 1; // further levels tried after failed site selections
+    std::uint32_t minLoopEdges = 12; // four boundary edges for each of a loop's three tiles
+    std::uint32_t maxLevels = 4;     // for coarse inputs; each level multiplies the face count by 4
+    std::uint32_t retryLevels = 2;   // further levels tried after failed site selections
 };
 
 // The smallest number of tiles a component of this topology can be tiled with (see above).
 std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundaryLoops);
+
+// Edge counts of the boundary loops, ascending.
+std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh);
 
 // How many midpoint subdivisions the rule asks for (0 when the mesh is fine enough).
 std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule = {});

@@ -18,7 +18,8 @@ struct RefinedTiling {
 };
 
 // Refines by refinementLevelsForTiling, then tiles; after a failure refines once more and
-// retries, up to rule.retryLevels times. Throws Error(Mesh) for a non-manifold input.
+// retries, up to rule.retryLevels times (coarse sliver meshes with many holes, such as
+// featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
 RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
                                  const RefinementRule& rule = {});
 

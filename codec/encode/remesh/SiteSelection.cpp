@@ -6,6 +6,7 @@
 #include "codec/encode/remesh/VoronoiTiles.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <random>
@@ -53,6 +54,7 @@ class SiteSelector {
         voronoi_->addSite(f);
         siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
     }
+    void seedBoundaryLoops(std::mt19937_64& rng);
     FaceId farthestAround(VertexId v, std::uint32_t tile) const;
     bool isBlocked(FaceId f) const {
         const Triangle& t = mesh_.triangles()[f];
@@ -96,7 +98,16 @@ class SiteSelector {
     std::vector<std::vector<HalfedgeId>> loops_;
     std::uint32_t maxSites_ = 0;
     std::vector<bool> faceOnBoundaryEdge_, faceOnBoundaryVertex_;
-    std::vector<bool> siteOnBoundary_; // per tile
+    std::vector<bool> siteOnBoundary_;  // per tile
+    std::vector<bool> componentSeeded_; // per component: seeded along its boundary loops
+    // Seeds per boundary loop: at least three, one more per kEdgesPerSeed edges, at most six.
+    // Long loops of coarse CAD meshes (featuretype.stl: sliver fans around round holes) let
+    // interior tiles reach the boundary between three seeds everywhere, each contact a new
+    // boundary site squeezed between others; a few more seeds keep them apart. Short loops
+    // keep three, the fewest tiles (a small hole's three seeds already crowd it).
+    static constexpr std::uint32_t kMinSeedsPerLoop = 3, kMaxSeedsPerLoop = 6, kEdgesPerSeed = 24;
+    // Rounds of short-cut repairs after the first valid tiling before settling for the last valid one.
+    static constexpr std::uint32_t kQualityRounds = 4;
     std::vector<FaceId> farthestInTile_, farthestInComponent_;
     std::vector<std::uint32_t> tileSize_;
     std::vector<bool> blockedVertex_;
@@ -206,6 +217,72 @@ FaceId SiteSelector::resolveBoundaryContact(FaceId f, std::uint32_t) const {
     return best == kInvalidId ? self : best;
 }
 
+void SiteSelector::seedBoundaryLoops(std::mt19937_64& rng) {
+    // Every boundary loop needs at least three boundary tiles (its base polygon must be a proper
+    // cycle), and a boundary tile's site must lie on the boundary (§5.1). Waiting for interior
+    // tiles to reach the boundary leaves small holes to whichever tiles arrive first, often
+    // several at one spot with no room left between them; seeding three sites along each loop
+    // up front gives every loop its boundary tiles from the start.
+    //
+    // The seeds are spaced by arc length. Where the three tiles meet is near the circumcentre
+    // of the seeds, which lies inside the loop only when their triangle is acute: an obtuse one
+    // (e.g. seeds at the corners of an obtuse triangle, as in soup.stl) makes the middle tile
+    // a strip between two boundary arcs. So of a few phases of the spacing (starting at a
+    // pseudo-random place, like the first site of a closed component), the one whose seed
+    // triangle (polygon, for longer loops) has the largest smallest angle is taken.
+    componentSeeded_.assign(mesh_.componentCount(), false);
+    constexpr std::uint32_t kPhases = 16;
+    for (const auto& loop : loops_) {
+        const std::size_t n = loop.size();
+        std::vector<double> mid(n);
+        double total = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            double len = distance(positions_[mesh_.from(loop[i])], positions_[mesh_.to(loop[i])]);
+            mid[i] = total + 0.5 * len;
+            total += len;
+        }
+        const double start = double(rng() % 1024) / 1024.0;
+        // The loop face whose boundary edge's middle is first at or past arc length `at`.
+        auto faceAt = [&](double at) {
+            std::size_t i = std::size_t(std::lower_bound(mid.begin(), mid.end(), at) - mid.begin()) % n;
+            return HalfedgeMesh::face(loop[i]);
+        };
+        const auto seedCount =
+            std::uint32_t(std::clamp<std::size_t>(n / kEdgesPerSeed, kMinSeedsPerLoop, kMaxSeedsPerLoop));
+        std::array<FaceId, kMaxSeedsPerLoop> best{};
+        double bestScore = -1;
+        for (std::uint32_t p = 0; p < kPhases; ++p) {
+            const double phase = start + double(p) / double(kPhases * seedCount);
+            std::array<FaceId, kMaxSeedsPerLoop> seeds{};
+            for (std::uint32_t k = 0; k < seedCount; ++k)
+                seeds[k] = faceAt(std::fmod((phase + double(k) / seedCount) * total, total));
+            // The smallest angle has the largest cosine; coincident seeds count as angle 0.
+            double score = 0;
+            for (std::uint32_t k = 0; k < seedCount; ++k) {
+                Vec3 a = graph_.centroid(seeds[k]);
+                Vec3 u = graph_.centroid(seeds[(k + 1) % seedCount]) - a;
+                Vec3 w = graph_.centroid(seeds[(k + seedCount - 1) % seedCount]) - a;
+                double nu = norm(u), nw = norm(w);
+                double cosine = nu > 0 && nw > 0 ? dot(u, w) / (nu * nw) : 1.0;
+                score = std::max(score, cosine);
+            }
+            score = 1.0 - score; // larger is better
+            if (score > bestScore) {
+                bestScore = score;
+                best = seeds;
+            }
+        }
+        // A loop too short for distinct seeds repeats a face; the refinement rule is what gives
+        // it room, the checks report what remains.
+        for (std::uint32_t k = 0; k < seedCount; ++k) {
+            if (!available(best[k])) continue;
+            addSite(best[k]);
+            ++counters_.initial;
+        }
+        componentSeeded_[mesh_.faceComponents()[HalfedgeMesh::face(loop.front())]] = true;
+    }
+}
+
 FaceId SiteSelector::farthestAround(VertexId v, std::uint32_t tile) const {
     FaceId best = kInvalidId;
     bool bestNearSite = true;
@@ -288,8 +365,18 @@ FaceId SiteSelector::repairFace(const TileViolation& v, const CutStructure& cs) 
     case TileViolationKind::BridgeCut:
         return middleOfCut(cs.cuts[v.cut]);
     case TileViolationKind::VertexValence:
-    case TileViolationKind::DuplicateBaseFace:
-        return farthestAround(v.vertex, kInvalidId);
+    case TileViolationKind::DuplicateBaseFace: {
+        FaceId f = farthestAround(v.vertex, kInvalidId);
+        // Every face at the vertex is a site or was one: a face one ring out still changes
+        // which tiles reach the vertex, where the paper's rule would give up.
+        if (f == kInvalidId)
+            mesh_.forEachOutgoing(v.vertex, [&](HalfedgeId h) {
+                FaceId g = farthestAround(mesh_.to(h), kInvalidId);
+                if (g != kInvalidId && (f == kInvalidId || voronoi_->distance(g) > voronoi_->distance(f)))
+                    f = g;
+            });
+        return f;
+    }
     case TileViolationKind::ShortCuts:
         return farthestAround(v.vertex, v.tile);
     case TileViolationKind::FewTilesOnLoop: {
@@ -379,12 +466,29 @@ VoronoiTiling SiteSelector::run() {
     std::mt19937_64 rng(options_.seed);
     std::vector<std::vector<FaceId>> facesOf(mesh_.componentCount());
     for (FaceId f = 0; f < nf; ++f) facesOf[mesh_.faceComponents()[f]].push_back(f);
-    for (const auto& faces : facesOf) {
-        addSite(faces[rng() % faces.size()]);
+    seedBoundaryLoops(rng);
+    for (std::uint32_t c = 0; c < facesOf.size(); ++c) {
+        // A component with boundary is already seeded along its loops; an extra interior site
+        // would only add a tile that the boundary tiles must then make room for.
+        if (componentSeeded_[c]) continue;
+        addSite(facesOf[c][rng() % facesOf[c].size()]);
         ++counters_.initial;
     }
 
+    // The last valid tiling seen, kept while short-cut repairs go on: those repairs are about the
+    // base triangles' shape, and when they lead into an unrepairable configuration (a cascade
+    // of valence repairs around a cluster of small tiles, e.g. on capsule_zero_area.obj) the
+    // valid tiling before them is the better result than a failure.
+    std::optional<VoronoiTiling> lastValid;
+    std::uint32_t lastValidRound = 0;
+    auto keepLastValid = [&]() {
+        VoronoiTiling r = std::move(*lastValid);
+        r.rounds = result.rounds;
+        r.revertedShortCutRepairs = true;
+        return r;
+    };
     auto fail = [&](const std::string& why, const TileTopology* topo, const CutStructure* cs) {
+        if (lastValid) return keepLastValid();
         fillResult(result, topo, cs);
         result.satisfied = false;
         result.reason = why;
@@ -393,6 +497,8 @@ VoronoiTiling SiteSelector::run() {
 
     // Every round adds a site or removes one for good (then banned): at most 2 nf rounds.
     for (std::uint32_t round = 0; round <= 2 * nf; ++round) {
+        // Short-cut repairs get a few rounds to reach a valid tiling again, not an open end.
+        if (lastValid && round - lastValidRound > kQualityRounds) return keepLastValid();
         result.rounds = round + 1;
         voronoi_->grow([&](FaceId f, std::uint32_t t) { return canJoin(f, t); },
                        [&](FaceId f, std::uint32_t t) {
@@ -430,6 +536,11 @@ VoronoiTiling SiteSelector::run() {
                             [](const TileViolation& v) { return v.kind == TileViolationKind::ShortCuts; });
             if (onlyShortCuts) {
                 shortCutRound = true;
+                lastValidRound = round;
+                lastValid.emplace();
+                fillResult(*lastValid, &topo, &cs);
+                lastValid->satisfied = true;
+                lastValid->shortCutsLeft = std::uint32_t(violations.size());
                 std::erase_if(violations, [&](const TileViolation& v) {
                     if (!options_.applyShortCutRule) return true;
                     FaceId f = farthestAround(v.vertex, v.tile);

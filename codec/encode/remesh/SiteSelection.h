@@ -2,8 +2,11 @@
 // added greedily until the tiles are dual to a triangulation, which the Delaunay-like base
 // complex of §5.2 is then built from.
 //
-// Per connected component the loop starts from one pseudo-random site face (seeded, so runs
-// are reproducible). During growth a face joins a tile only if the tile stays a disk (its
+// A closed component starts from one pseudo-random site face (seeded, so runs are
+// reproducible); a component with boundary starts from three to six boundary sites per loop,
+// spaced by arc length (SiteSelection.cpp, seedBoundaryLoops), so that every loop has its
+// three boundary tiles before growth and small holes are not left to whichever tiles reach
+// them first. During growth a face joins a tile only if the tile stays a disk (its
 // intersection with the tile is one arc of one or two edges), else it becomes a new site. A
 // face with a boundary edge reached by an interior tile is deferred until nothing else can
 // grow; it then becomes a boundary site, or a boundary neighbour does when the new tile could
@@ -16,6 +19,11 @@
 // vertex surrounded by sites), the site in the way is removed and the diagram rebuilt from the
 // remaining sites. A removed face never becomes a site again, so removals are bounded by the
 // face count.
+//
+// The short-cut rule only runs on valid tilings; when its repairs lead into an unrepairable
+// tiling, or do not give a valid one again within a few rounds, the last valid tiling is the
+// result (revertedShortCutRepairs). A vertex whose faces are all sites, or were, is repaired
+// from a face one ring out before a site is removed.
 //
 // Failure: when a repair has no non-site face left to use, or the site budget is spent, the
 // result has satisfied = false and a reason. The caller's fallback (the paper's, extended):
@@ -34,7 +42,7 @@
 namespace mrmesh {
 
 struct VoronoiOptions {
-    std::uint64_t seed = 1;         // chooses the first site face of each component
+    std::uint64_t seed = 1;         // chooses the first site face of each component or loop
     double shortCutFraction = 0.10; // §5.1: adjacent cuts shorter than this share of the perimeter
     bool applyShortCutRule = true;
     std::uint32_t maxSites = 0; // 0: the face count (every face a site is the hard limit)
@@ -42,7 +50,7 @@ struct VoronoiOptions {
 
 // Why sites were added.
 struct SiteCounters {
-    std::uint32_t initial = 0;        // one per component
+    std::uint32_t initial = 0;        // one per closed component, 3 to 6 per boundary loop
     std::uint32_t growthDisk = 0;     // refused during growth: joining would break the disk
     std::uint32_t growthBoundary = 0; // refused during growth: an interior tile reached the boundary
     std::array<std::uint32_t, kTileViolationKinds> repairs{}; // by TileViolationKind
@@ -66,6 +74,9 @@ struct VoronoiTiling {
     // Tiles left with adjacent short cuts: their repair would have put a site next to another
     // site. The short-cut rule is about the base triangles' shape, not the tiling's validity.
     std::uint32_t shortCutsLeft = 0;
+    // The short-cut repairs after the last valid tiling led nowhere (an unrepairable tiling, or
+    // no end in a few rounds): the result is that valid tiling, with its short cuts left.
+    bool revertedShortCutRepairs = false;
     std::uint32_t sitesRemoved = 0; // sites in the way of every repair, removed
     std::uint32_t rounds = 0;       // growth + check rounds of the outer loop
     std::uint64_t settledFaces = 0; // Dijkstra settlements, re-settlements included
