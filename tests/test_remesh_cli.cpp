@@ -183,3 +183,14 @@ TEST_CASE("remeshNearDuplicateSeamWorksOrFailsCleanly") {
     CHECK((r.exitCode == 0 || r.exitCode == 1));
     if (r.exitCode == 1) CHECK(!r.err.empty());
 }
+
+TEST_CASE("remeshBunnyWithItsFiveHolesAtThePapersTolerance" * doctest::test_suite("slow")) {
+    // The paper's Table 2 bunny (69,473 faces, 5 holes): 162 base triangles and J = 5 at 0.5%.
+    std::string path = requireSharedMesh("bunny.ply");
+    if (path.empty()) return;
+    checkRemesh(path, "0.5%", "hybrid");
+    fs::path stats = tempDir() / "stats.json"; // written by the hybrid run above
+    nlohmann::json s = readJson(stats);
+    CHECK(s["base_faces"].get<int>() <= 200);
+    CHECK(s["level"].get<int>() <= 5);
+}
