@@ -84,7 +84,9 @@ BasePoint BaseComplexAdjacency::canonical(const BasePoint& p) const {
         std::uint32_t other = opposite_[3 * p.baseFace + k];
         if (other != kInvalidId) best = std::min(best, other / 3);
     }
-    return {best, *expressIn(p, best)};
+    std::optional<Barycentric> expressed = expressIn(p, best);
+    if (!expressed) throwMeshError("a point of K⁰ has no valid barycentric coordinates");
+    return {best, *expressed};
 }
 
 } // namespace mrmesh

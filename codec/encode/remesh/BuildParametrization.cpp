@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <new>
 
 namespace mrmesh {
 
@@ -128,7 +130,11 @@ BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseCom
         t0 = std::chrono::steady_clock::now();
         if (options.validate) validateParametrization(out.parametrization);
         s.secondsValidation = secondsSince(t0);
-    } catch (const Error& e) {
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        // Error(Mesh) from a stage, or a library precondition: the input is still encodable
+        // over K⁰ = M.
         trivial(std::string("base complex construction failed: ") + e.what());
     }
     // A coarse input (a tetrahedron, a few CAD triangles) is a better base complex than any

@@ -267,7 +267,7 @@ HarmonicMapResult HarmonicMapSolver::solve(const BoundaryCondition& boundary) {
         result.weightsUsed = fallback;
         result.reason = triangleProblem(patch_, result.uv);
         result.embedding = result.reason.empty();
-        return result;
+        if (result.embedding) return result;
     }
     return result;
 }

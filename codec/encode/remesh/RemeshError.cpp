@@ -22,7 +22,8 @@ struct Accumulator {
     RemeshErrorReport report;
     void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
         ++report.pointsEvaluated;
-        if (error > report.maxError || report.whereParam.baseFace == kInvalidId) {
+        // "!(error <= max)" lets a NaN win, so a broken evaluation can never hide in the bound.
+        if (!(error <= report.maxError) || report.whereParam.baseFace == kInvalidId) {
             report.maxError = error;
             report.where = where;
             report.whereParam = {face, toBarycentric(p)};
@@ -130,6 +131,7 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
         ParamTriangleGrid knotGrid(knotTris);
         auto rhoJ = [&](ParamPoint q) {
             GridLocation g = knotGrid.locate(q);
+            if (g.triangle == kInvalidId) throwMeshError("remesh error: a point of K⁰ lies in no triangle of K^J");
             const Triangle& t = knotFaces[g.triangle];
             return g.bary[0] * knotPos[t[0]] + g.bary[1] * knotPos[t[1]] + g.bary[2] * knotPos[t[2]];
         };

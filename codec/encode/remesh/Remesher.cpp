@@ -2,6 +2,7 @@
 
 #include "mesh/Error.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -49,9 +50,13 @@ RemeshResult remeshMesh(const TriangleMesh& cleaned, const RemeshOptions& option
     ParametrizationQueries queries(rho);
     // The face budget caps J before any level is built, so a tolerance that is too tight ends
     // with a message instead of exhausting memory.
+    if (options.maxLevel < 0 || options.maxLevel > 15)
+        throw Error(ErrorKind::Usage, "maxLevel must be between 0 and 15");
     int maxLevel = options.maxLevel;
     const std::uint64_t baseFaces = rho.base.faces.size();
-    while (maxLevel > 0 && (baseFaces << (2 * maxLevel)) > options.maxRemeshFaces) --maxLevel;
+    // 3·r·4^J halfedge ids must also fit the 32-bit ids of K^J.
+    const std::uint64_t faceLimit = std::min<std::uint64_t>(options.maxRemeshFaces, (std::uint64_t(1) << 32) / 3);
+    while (maxLevel > 0 && (baseFaces << (2 * maxLevel)) > faceLimit) --maxLevel;
     LevelChoiceOptions levels;
     levels.maxLevel = maxLevel;
     levels.resampling = options.resampling;
