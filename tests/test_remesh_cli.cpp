@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -194,3 +195,4 @@ TEST_CASE("remeshBunnyWithItsFiveHolesAtThePapersTolerance" * doctest::test_suit
     CHECK(s["base_faces"].get<int>() <= 200);
     CHECK(s["level"].get<int>() <= 5);
 }
+

@@ -2,6 +2,8 @@
 // §6-7.2: evaluating ρ and ρ^J at points of a base face).
 #include "codec/encode/remesh/ParamTriangleGrid.h"
 
+#include "mesh/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,6 +49,16 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
         for (int y = b[1]; y <= b[3]; ++y)
             for (int x = b[0]; x <= b[2]; ++x) f(std::size_t(y) * nx_ + x);
     };
+    // Bucketing by bounding box: a fan of long thin triangles could ask for O(n²) entries and
+    // overflow the 32-bit offsets, so such a chart is refused with a message instead.
+    std::uint64_t entries = 0;
+    for (const std::array<int, 4>& b : cellBox_)
+        entries += std::uint64_t(b[2] - b[0] + 1) * std::uint64_t(b[3] - b[1] + 1);
+    if (entries > std::min<std::uint64_t>(256 * std::uint64_t(triangles_.size()) + counts.size(),
+                                          std::uint64_t(1) << 31))
+        throwMeshError("parametrization grid: the charts' triangles are too elongated to bucket (" +
+                       std::to_string(entries) + " cell entries for " + std::to_string(triangles_.size()) +
+                       " triangles)");
     for (std::uint32_t i = 0; i < triangles_.size(); ++i)
         forCells(i, [&](std::size_t c) { ++counts[c + 1]; });
     std::partial_sum(counts.begin(), counts.end(), counts.begin());

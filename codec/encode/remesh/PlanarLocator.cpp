@@ -1,6 +1,8 @@
 // Inverse harmonic map h^-1 by point location (Eck et al. §4, used in §5.2 and §6-7).
 #include "codec/encode/remesh/PlanarLocator.h"
 
+#include "mesh/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,6 +50,19 @@ PlanarLocator::PlanarLocator(std::vector<Vec2> uv, std::vector<Triangle> triangl
         x0 = cx(a.x - tolerance_), x1 = cx(b.x + tolerance_), y0 = cy(a.y - tolerance_),
         y1 = cy(b.y + tolerance_);
     };
+    // Triangles are bucketed by bounding box, so a fan of long thin wedges (a hub of huge
+    // valence) could ask for O(valence²) entries and overflow the 32-bit offsets: refuse it.
+    std::uint64_t entries = 0;
+    for (const Triangle& t : triangles_) {
+        std::int64_t x0, x1, y0, y1;
+        cellRange(t, x0, x1, y0, y1);
+        entries += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
+    }
+    if (entries > std::min<std::uint64_t>(256 * std::uint64_t(triangles_.size()) + std::uint64_t(nx_ * ny_),
+                                          std::uint64_t(1) << 31))
+        throwMeshError("planar locator: the map's triangles are too elongated to bucket (" +
+                       std::to_string(entries) + " cell entries for " + std::to_string(triangles_.size()) +
+                       " triangles)");
     cellStart_.assign(std::size_t(nx_ * ny_ + 1), 0);
     for (const Triangle& t : triangles_) {
         std::int64_t x0, x1, y0, y1;
