@@ -9,16 +9,6 @@ using namespace mrmesh::test;
 
 namespace {
 
-const std::vector<Vec3> kPositions = {{0, 0, 0}, {1.5, 0, 0}, {1.5, 2.25, 0}, {0, 2.25, -0.125}};
-const std::vector<Triangle> kTriangles = {{0, 1, 2}, {0, 2, 3}, {3, 2, 1}};
-
-void checkKnownMesh(const ImportedMesh& m) {
-    CHECK(m.verticesRead == 4);
-    CHECK(m.facesRead == 2);
-    CHECK(m.mesh.positions == kPositions);
-    CHECK(m.mesh.triangles == kTriangles);
-}
-
 ImportedMesh readOffText(const std::string& text) {
     auto bytes = bytesOf(text);
     return readOff(bytes, "t.off");
@@ -28,7 +18,7 @@ ImportedMesh readOffText(const std::string& text) {
 std::vector<std::uint8_t> geomviewBinaryOff() {
     BinaryBuilder b(true);
     b.text("OFF BINARY\n").put(std::int32_t(4)).put(std::int32_t(2)).put(std::int32_t(0));
-    for (const Vec3& p : kPositions) b.put(float(p.x)).put(float(p.y)).put(float(p.z));
+    for (const Vec3& p : kKnownPositions) b.put(float(p.x)).put(float(p.y)).put(float(p.z));
     b.put(4).put(0).put(1).put(2).put(3).put(0);
     b.put(3).put(3).put(2).put(1).put(3).put(1.0f).put(0.5f).put(0.0f);
     return b.bytes;
@@ -38,7 +28,7 @@ std::vector<std::uint8_t> geomviewBinaryOff() {
 std::vector<std::uint8_t> pmpBinaryOff() {
     BinaryBuilder b(false);
     b.text("OFF BINARY\n").put(std::int32_t(4)).put(std::int32_t(2)).put(std::int32_t(0));
-    for (const Vec3& p : kPositions) b.put(float(p.x)).put(float(p.y)).put(float(p.z));
+    for (const Vec3& p : kKnownPositions) b.put(float(p.x)).put(float(p.y)).put(float(p.z));
     b.put(4).put(0).put(1).put(2).put(3);
     b.put(3).put(3).put(2).put(1);
     return b.bytes;

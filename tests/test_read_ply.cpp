@@ -9,17 +9,6 @@ using namespace mrmesh::test;
 
 namespace {
 
-// Four vertices, a quad and a triangle: what every PLY variant below stores.
-const std::vector<Vec3> kPositions = {{0, 0, 0}, {1.5, 0, 0}, {1.5, 2.25, 0}, {0, 2.25, -0.125}};
-const std::vector<Triangle> kTriangles = {{0, 1, 2}, {0, 2, 3}, {3, 2, 1}};
-
-void checkKnownMesh(const ImportedMesh& m) {
-    CHECK(m.verticesRead == 4);
-    CHECK(m.facesRead == 2);
-    CHECK(m.mesh.positions == kPositions);
-    CHECK(m.mesh.triangles == kTriangles);
-}
-
 // A binary file with odd types: mixed double and float coordinates, a signed char and a list
 // property inside the vertex element, an extra element with a list between vertex and face,
 // ushort list counts with int16 indices, and another list after the indices in each face.
@@ -44,7 +33,7 @@ std::vector<std::uint8_t> oddBinaryPly(bool bigEndian) {
            "property list char double uv\n"
            "end_header\n");
     int i = 0;
-    for (const Vec3& p : kPositions) {
+    for (const Vec3& p : kKnownPositions) {
         b.put(double(p.x)).put(std::int8_t(-i)).put(float(p.y));
         b.put(std::uint8_t(i));
         for (int k = 0; k < i; ++k) b.put(float(k));

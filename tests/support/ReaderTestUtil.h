@@ -18,6 +18,17 @@
 
 namespace mrmesh::test {
 
+// Four vertices, a quad and a triangle: the mesh the PLY and OFF fixtures store.
+inline const std::vector<Vec3> kKnownPositions = {{0, 0, 0}, {1.5, 0, 0}, {1.5, 2.25, 0}, {0, 2.25, -0.125}};
+inline const std::vector<Triangle> kKnownTriangles = {{0, 1, 2}, {0, 2, 3}, {3, 2, 1}};
+
+inline void checkKnownMesh(const ImportedMesh& m) {
+    CHECK(m.verticesRead == 4);
+    CHECK(m.facesRead == 2);
+    CHECK(m.mesh.positions == kKnownPositions);
+    CHECK(m.mesh.triangles == kKnownTriangles);
+}
+
 inline std::vector<std::uint8_t> bytesOf(const std::string& s) {
     return {s.begin(), s.end()};
 }
