@@ -1,5 +1,6 @@
 // Exact midpoint 4-to-1 subdivision for coarse inputs of the §5.1 tiling.
 #include "codec/encode/remesh/MidpointSubdivision.h"
+#include "codec/encode/remesh/RefinedTiling.h"
 #include "mesh/HalfedgeMesh.h"
 #include "mesh/Topology.h"
 #include "support/Shapes.h"
@@ -110,4 +111,18 @@ TEST_CASE("refinementRuleGivesShortBoundaryLoopsEnoughEdgesForThreeBoundaryTiles
     // A fine disk with a long loop asks for nothing.
     CHECK(refinementLevelsForTiling(test::disk(16, 48)) == 0);
     CHECK(boundaryLoopLengths(test::disk(16, 48)) == std::vector<std::size_t>{48});
+}
+
+TEST_CASE("refinementStopsAtTheFaceBudget") {
+    // A single triangle wants three or more levels (64+ faces); a budget of 20 faces allows
+    // two: 1 -> 4 -> 16.
+    TriangleMesh triangle;
+    triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.triangles = {{0, 1, 2}};
+    RefinementRule rule;
+    rule.maxRefinedFaces = 20;
+    RefinedTiling r = tileWithRefinement(triangle, VoronoiOptions{}, rule);
+    CHECK(r.mesh.faceCount() == 16);
+    CHECK(r.levels == 2);
+    CHECK(refinementLevelsForTiling(triangle) > 2);
 }

@@ -39,6 +39,10 @@ struct RefinementRule {
     std::uint32_t minLoopEdges = 12; // four boundary edges for each of a loop's three tiles
     std::uint32_t maxLevels = 4;     // for coarse inputs; each level multiplies the face count by 4
     std::uint32_t retryLevels = 2;   // further levels tried after failed site selections
+    // The whole mesh is refined for its coarsest component, so one stray triangle in a big
+    // scan would multiply it by 4^levels: no level is taken past this many faces (the tiling
+    // then tries as it is, and fails over to K⁰ = M rather than exhausting memory).
+    std::uint64_t maxRefinedFaces = 4'000'000;
 };
 
 // The smallest number of tiles a component of this topology can be tiled with (see above).

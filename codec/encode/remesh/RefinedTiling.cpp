@@ -26,13 +26,14 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
     r.originalFace.resize(mesh.faceCount());
     std::iota(r.originalFace.begin(), r.originalFace.end(), FaceId(0));
     const std::uint32_t wanted = refinementLevelsForTiling(mesh, rule);
-    while (r.levels < wanted) refineOnce(r);
+    auto mayRefine = [&] { return 4 * std::uint64_t(r.mesh.faceCount()) <= rule.maxRefinedFaces; };
+    while (r.levels < wanted && mayRefine()) refineOnce(r);
     for (;;) {
         ++r.attempts;
         HalfedgeMesh he(r.mesh);
         r.tiling = selectVoronoiTiles(he, r.mesh.positions, options);
         if (r.tiling.satisfied) return r;
-        if (r.levels >= wanted + rule.retryLevels) break;
+        if (r.levels >= wanted + rule.retryLevels || !mayRefine()) break;
         refineOnce(r);
     }
     r.useOriginalAsBase = true;
