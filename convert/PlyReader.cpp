@@ -76,24 +76,10 @@ double loadDouble(PlyType t, const std::uint8_t* p, bool be) {
     return 0;
 }
 
-// Integer types only (the header parser refuses float counts and indices).
+// Integer types only (the header parser refuses float counts and indices); every PLY
+// integer type is exact in a double, so the scalar loader serves.
 std::int64_t loadInt(PlyType t, const std::uint8_t* p, bool be) {
-    switch (t) {
-    case PlyType::Int8:
-        return ByteReader::load<std::int8_t>(p, be);
-    case PlyType::UInt8:
-        return ByteReader::load<std::uint8_t>(p, be);
-    case PlyType::Int16:
-        return ByteReader::load<std::int16_t>(p, be);
-    case PlyType::UInt16:
-        return ByteReader::load<std::uint16_t>(p, be);
-    case PlyType::Int32:
-        return ByteReader::load<std::int32_t>(p, be);
-    case PlyType::UInt32:
-        return ByteReader::load<std::uint32_t>(p, be);
-    default:
-        return 0;
-    }
+    return std::int64_t(loadDouble(t, p, be));
 }
 
 // What the reader does with a property.

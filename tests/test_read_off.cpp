@@ -108,22 +108,11 @@ TEST_CASE("offReaderRejectsNonOffFiles") {
 }
 
 TEST_CASE("offReaderReadsSharedBinaryAmoAndAsciiFertility") {
-    struct Case {
-        const char* file;
-        std::uint64_t vertices, faces;
-        const char* format;
-    };
     // Counts from ../shared/meshes/README.md.
-    for (Case c : {Case{"amo.off", 90112, 180220, "off binary"}, Case{"fertility.off", 4494, 9000, "off"}}) {
-        CAPTURE(c.file);
+    for (StoredCounts c : {StoredCounts{"amo.off", 90112, 180220, "off binary"},
+                           StoredCounts{"fertility.off", 4494, 9000, "off"}}) {
         std::string path = requireSharedMesh(c.file);
         if (path.empty()) return;
-        ImportedMesh m = readMeshFile(path);
-        CHECK(m.format == c.format);
-        CHECK(m.verticesRead == c.vertices);
-        CHECK(m.mesh.positions.size() == c.vertices);
-        CHECK(m.facesRead == c.faces);
-        CHECK(m.mesh.triangles.size() == c.faces);
-        CHECK(indicesInRange(m));
+        checkStoredCounts(path, c, readMeshFile);
     }
 }

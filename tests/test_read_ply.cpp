@@ -198,23 +198,11 @@ TEST_CASE("plyReaderRejectsBadHeaders") {
 }
 
 TEST_CASE("plyReaderReadsSharedBunnyAsciiAndHorseBinary") {
-    struct Case {
-        const char* file;
-        std::uint64_t vertices, faces;
-        const char* format;
-    };
     // Counts from ../shared/meshes/README.md.
-    for (Case c : {Case{"bunny.ply", 35947, 69451, "ply ascii"},
-                   Case{"horse.ply", 48485, 96966, "ply binary_little_endian"}}) {
-        CAPTURE(c.file);
+    for (StoredCounts c : {StoredCounts{"bunny.ply", 35947, 69451, "ply ascii"},
+                           StoredCounts{"horse.ply", 48485, 96966, "ply binary_little_endian"}}) {
         std::string path = requireSharedMesh(c.file);
         if (path.empty()) return;
-        ImportedMesh m = readMeshFile(path);
-        CHECK(m.format == c.format);
-        CHECK(m.verticesRead == c.vertices);
-        CHECK(m.mesh.positions.size() == c.vertices);
-        CHECK(m.facesRead == c.faces);
-        CHECK(m.mesh.triangles.size() == c.faces);
-        CHECK(indicesInRange(m));
+        checkStoredCounts(path, c, readMeshFile);
     }
 }

@@ -91,6 +91,24 @@ inline bool indicesInRange(const ImportedMesh& m) {
     return true;
 }
 
+// A shared mesh read as a file gives the README's stored counts and format name.
+struct StoredCounts {
+    const char* file;
+    std::uint64_t vertices, faces;
+    const char* format;
+};
+inline void checkStoredCounts(const std::string& path, const StoredCounts& c,
+                              ImportedMesh (*read)(const std::string&)) {
+    CAPTURE(c.file);
+    ImportedMesh m = read(path);
+    CHECK(m.format == c.format);
+    CHECK(m.verticesRead == c.vertices);
+    CHECK(m.mesh.positions.size() == c.vertices);
+    CHECK(m.facesRead == c.faces);
+    CHECK(m.mesh.triangles.size() == c.faces);
+    CHECK(indicesInRange(m));
+}
+
 inline bool hasNoteContaining(const ImportedMesh& m, const std::string& word) {
     for (const std::string& n : m.notes)
         if (n.find(word) != std::string::npos) return true;
