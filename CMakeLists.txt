@@ -35,6 +35,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(format) # with codec/decode: the decoder core
 add_subdirectory(mesh)
 add_subdirectory(codec/encode)
 add_subdirectory(convert)

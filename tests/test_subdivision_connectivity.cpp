@@ -59,27 +59,35 @@ TEST_CASE("subdivisionCountsFollowTheClosedFormAndKeepTheEulerCharacteristic") {
     }
 }
 
-TEST_CASE("newVerticesSplitEdgesOfThePreviousLevelInFirstMetOrder") {
+TEST_CASE("newVerticesFollowTheSpecNumbering") {
+    // Re-derives spec/FORMAT.md §9 from its prose, independently of the table-driven code:
+    // K⁰'s edges in first-met order; then the two halves of every edge (in edge order) and
+    // the three inner edges of every face (in face order, sides of the middle child).
     for (const test::CoarseCase& c : test::coarseCases()) {
         CAPTURE(c.name);
         BaseComplex base{c.base.triangles, std::vector<VertexId>(c.base.vertexCount(), 0)};
         SubdivisionConnectivity k = subdivisionConnectivity(base, 3);
         for (VertexId v = 0; v < k.baseVertexCount; ++v) CHECK(k.level[v] == 0);
+        std::vector<std::pair<VertexId, VertexId>> edges; // directed, in spec order
+        {
+            std::set<std::pair<VertexId, VertexId>> seen;
+            for (const Triangle& t : base.faces)
+                for (int e = 0; e < 3; ++e)
+                    if (seen.insert(std::minmax(t[e], t[(e + 1) % 3])).second)
+                        edges.push_back({t[e], t[(e + 1) % 3]});
+        }
         for (int j = 1; j <= 3; ++j) {
             const std::vector<Triangle>& coarse = k.faces[j - 1];
-            // Re-derive the numbering: edges in face order, corner order, first occurrence.
-            std::map<std::pair<VertexId, VertexId>, VertexId> expected;
-            VertexId next = k.vertexCountAtLevel[j - 1];
-            for (const Triangle& t : coarse)
-                for (int e = 0; e < 3; ++e)
-                    if (expected.emplace(std::minmax(t[e], t[(e + 1) % 3]), next).second) ++next;
-            CHECK(next == k.vertexCountAtLevel[j]);
-            for (VertexId v = k.vertexCountAtLevel[j - 1]; v < k.vertexCountAtLevel[j]; ++v) {
+            const VertexId first = k.vertexCountAtLevel[j - 1];
+            REQUIRE(k.vertexCountAtLevel[j] == first + edges.size());
+            std::map<std::pair<VertexId, VertexId>, VertexId> midpoint;
+            for (std::size_t e = 0; e < edges.size(); ++e) {
+                const VertexId v = first + VertexId(e);
                 CHECK(k.level[v] == j);
-                auto [a, b] = k.parents[v];
-                CHECK(a < k.vertexCountAtLevel[j - 1]);
-                CHECK(b < k.vertexCountAtLevel[j - 1]);
-                CHECK(expected.at(std::minmax(a, b)) == v);
+                CHECK(k.parents[v][0] == edges[e].first);
+                CHECK(k.parents[v][1] == edges[e].second);
+                midpoint[std::minmax(edges[e].first, edges[e].second)] = v;
+                const auto [a, b] = edges[e];
                 std::uint32_t s = k.parentEdgeSides[v][0];
                 CHECK(coarse[s / 3][s % 3] == a);
                 CHECK(coarse[s / 3][(s % 3 + 1) % 3] == b);
@@ -88,6 +96,18 @@ TEST_CASE("newVerticesSplitEdgesOfThePreviousLevelInFirstMetOrder") {
                     CHECK(coarse[s2 / 3][(s2 % 3 + 1) % 3] == a);
                 }
             }
+            std::vector<std::pair<VertexId, VertexId>> finer;
+            for (std::size_t e = 0; e < edges.size(); ++e) {
+                const VertexId m = first + VertexId(e);
+                finer.push_back({edges[e].first, m});
+                finer.push_back({m, edges[e].second});
+            }
+            for (const Triangle& t : coarse) {
+                VertexId n[3];
+                for (int e = 0; e < 3; ++e) n[e] = midpoint.at(std::minmax(t[e], t[(e + 1) % 3]));
+                for (int e = 0; e < 3; ++e) finer.push_back({n[e], n[(e + 1) % 3]});
+            }
+            edges = std::move(finer);
         }
     }
 }

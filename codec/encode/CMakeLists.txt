@@ -2,4 +2,4 @@
 file(GLOB_RECURSE MRMESH_ENCODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(mrmesh_encode STATIC ${MRMESH_ENCODE_SOURCES})
 target_include_directories(mrmesh_encode PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrmesh_encode PUBLIC mrmesh_mesh Eigen3::Eigen CGAL::CGAL)
+target_link_libraries(mrmesh_encode PUBLIC mrmesh_decode mrmesh_mesh Eigen3::Eigen CGAL::CGAL)

@@ -1,0 +1,73 @@
+// Lifting form of the transform: update (coarse vertices lose the lifted part of each
+// wavelet), then predict (new vertices at their parents' midpoint plus the coefficient).
+// The operation order is normative (spec §10): it makes decoders agree bit for bit.
+#include "codec/decode/Synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mrmesh::decode {
+
+LiftingWeights liftingWeights(format::Wavelet wavelet, std::uint32_t fanA, std::uint32_t fanB,
+                              std::uint32_t sides) {
+    if (wavelet == format::Wavelet::Lazy) return {};
+    const double s = sides, A = fanA, B = fanB;
+    const double denominator = 4.0 * (4.0 * A * B - s * s);
+    return {(5.0 * s * (2.0 * B - s)) / denominator, (5.0 * s * (2.0 * A - s)) / denominator};
+}
+
+LiftingWeights edgeLiftingWeights(const SubdivisionHierarchy& h, int level, std::uint32_t edge,
+                                  format::Wavelet wavelet) {
+    const HierarchyLevel& l = h.levels[level];
+    return liftingWeights(wavelet, h.fan[l.edges[edge][0]], h.fan[l.edges[edge][1]], l.sidesOfEdge(edge));
+}
+
+void synthesizeLevel(const SubdivisionHierarchy& h, int level, format::Wavelet wavelet,
+                     const std::vector<Vec3d>& w, std::vector<Vec3d>& c) {
+    const HierarchyLevel& l = h.levels[level];
+    const std::uint32_t E = l.edgeCount();
+    c.resize(std::size_t(l.vertexCount) + E);
+    if (wavelet != format::Wavelet::Lazy)
+        for (std::uint32_t e = 0; e < E; ++e) {
+            const Vec3d& we = w[e];
+            if (we[0] == 0 && we[1] == 0 && we[2] == 0) continue;
+            const LiftingWeights alpha = edgeLiftingWeights(h, level, e, wavelet);
+            Vec3d& a = c[l.edges[e][0]];
+            for (int k = 0; k < 3; ++k) a[k] = a[k] - alpha.a * we[k];
+            Vec3d& b = c[l.edges[e][1]];
+            for (int k = 0; k < 3; ++k) b[k] = b[k] - alpha.b * we[k];
+        }
+    for (std::uint32_t e = 0; e < E; ++e) {
+        const Vec3d &a = c[l.edges[e][0]], &b = c[l.edges[e][1]];
+        Vec3d& m = c[l.vertexCount + e];
+        for (int k = 0; k < 3; ++k) m[k] = 0.5 * (a[k] + b[k]) + w[e][k];
+    }
+}
+
+void analyzeLevel(const SubdivisionHierarchy& h, int level, format::Wavelet wavelet, std::vector<Vec3d>& c,
+                  std::vector<Vec3d>& w) {
+    const HierarchyLevel& l = h.levels[level];
+    const std::uint32_t E = l.edgeCount();
+    w.resize(E);
+    for (std::uint32_t e = 0; e < E; ++e) {
+        const Vec3d &a = c[l.edges[e][0]], &b = c[l.edges[e][1]], &m = c[l.vertexCount + e];
+        for (int k = 0; k < 3; ++k) w[e][k] = m[k] - 0.5 * (a[k] + b[k]);
+    }
+    if (wavelet != format::Wavelet::Lazy)
+        for (std::uint32_t e = E; e-- > 0;) {
+            const LiftingWeights alpha = edgeLiftingWeights(h, level, e, wavelet);
+            Vec3d& a = c[l.edges[e][0]];
+            Vec3d& b = c[l.edges[e][1]];
+            for (int k = 0; k < 3; ++k) {
+                a[k] += alpha.a * w[e][k];
+                b[k] += alpha.b * w[e][k];
+            }
+        }
+    c.resize(l.vertexCount);
+}
+
+double waveletMaxNorm(const LiftingWeights& alpha) {
+    return std::max({std::abs(1.0 - 0.5 * (alpha.a + alpha.b)), std::abs(alpha.a), std::abs(alpha.b)});
+}
+
+} // namespace mrmesh::decode

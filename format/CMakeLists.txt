@@ -1,0 +1,9 @@
+# The decoder core: the .mrm container (format/) and synthesis (codec/decode/). Standard
+# library and zstd only, so renderers can embed it; never includes the encoder.
+file(GLOB MRMESH_DECODE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/format/*.cpp
+     ${PROJECT_SOURCE_DIR}/codec/decode/*.cpp)
+add_library(mrmesh_decode STATIC ${MRMESH_DECODE_SOURCES})
+target_include_directories(mrmesh_decode PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrmesh_decode PUBLIC zstd::libzstd_shared)
+# Spec §10 fixes the order of every rounding; a fused multiply-add would change the bits.
+target_compile_options(mrmesh_decode PRIVATE -ffp-contract=off)

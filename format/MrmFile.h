@@ -1,0 +1,76 @@
+// The .mrm file as data: one struct per chunk of spec/FORMAT.md (§3-§8). Reading and writing
+// live in MrmReader.h / MrmWriter.h. Standard library only: the decoder core embeds this.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrmesh::format {
+
+// The one version constant; tests keep it equal to the "Format version:" line of the spec.
+inline constexpr std::uint32_t kFormatVersion = 1;
+
+inline constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'M', 'R', 'M', 0x0D, 0x0A, 0x1A, 0x0A};
+
+// Limits of spec §13.
+inline constexpr std::uint32_t kMaxBaseVertices = 1u << 24;
+inline constexpr std::uint32_t kMaxBaseFaces = 1u << 24;
+inline constexpr int kMaxLevels = 15;
+inline constexpr std::uint32_t kMaxSegments = 1u << 16;
+inline constexpr std::uint64_t kMaxChunkPayload = 1ull << 31;
+inline constexpr std::uint8_t kNoLevel = 255; // CKPT.level of checkpoint 0
+
+enum class Wavelet : std::uint8_t { Lazy = 0, Lifted = 1 };
+
+struct Header { // HEAD, §4
+    Wavelet wavelet = Wavelet::Lifted;
+    int levels = 0; // J
+    std::uint32_t baseVertexCount = 0;
+    std::uint32_t baseFaceCount = 0;
+    std::uint32_t componentCount = 0;
+    std::uint32_t segmentCount = 0;
+    std::uint64_t coefficientCount = 0;
+    std::array<double, 3> boxMin{}, boxMax{};
+    double epsilon1 = 0;
+    double epsilon2 = 0;
+    std::array<double, 3> origin{};
+    double baseStep = 1;
+    std::vector<double> levelStep; // J entries
+};
+
+using QuantizedVec = std::array<std::int32_t, 3>;
+
+struct BaseComplexChunk { // BASE, §5
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    std::vector<QuantizedVec> positions; // q_i, not delta coded
+};
+
+struct Checkpoint { // one CKPT record, §6
+    std::uint64_t endOffset = 0;
+    std::uint64_t coefficients = 0;
+    std::uint64_t faces = 0;
+    std::uint64_t vertices = 0;
+    std::uint8_t level = kNoLevel;
+    double errorBound = 0;
+};
+
+struct Segment { // SEGM, §7
+    std::uint8_t level = 0;
+    std::vector<std::uint32_t> edges; // strictly increasing edge indices of K^level
+    std::vector<QuantizedVec> values; // same length as edges
+};
+
+struct MrmFile {
+    Header header;
+    BaseComplexChunk base;
+    std::vector<Checkpoint> checkpoints; // segmentCount + 1
+    std::vector<Segment> segments;       // a prefix holds only the segments it reached
+    std::string name;                    // ancillary `name`, empty when absent
+    // Reading: the last checkpoint the data reached (segments.size()), and whether MEND was seen.
+    std::uint32_t reachedCheckpoint = 0;
+    bool complete = false;
+};
+
+} // namespace mrmesh::format
