@@ -1,0 +1,25 @@
+// The reference adaptive triangulation of spec/FORMAT.md §11: the faces of the hierarchy
+// on which the decoded function is linear are kept whole, so the output represents the
+// decoded surface exactly with far fewer faces than K^J.
+#pragma once
+
+#include "codec/decode/SubdivisionHierarchy.h"
+#include "format/MrmFile.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mrmesh::decode {
+
+struct AdaptiveTriangulation {
+    std::vector<std::uint32_t> vertices; // ids in the hierarchy's numbering, increasing
+    std::vector<Face> triangles;         // corners as hierarchy vertex ids, oriented like K⁰
+    std::uint64_t leaves = 0;            // leaf faces of §11 (triangles = leaves + hanging vertices)
+};
+
+// nonzero[j][e]: whether edge e of K^j carries a non-zero coefficient, for j < nonzero.size();
+// h must be built to level nonzero.size() at least. Pure function of connectivity and flags.
+AdaptiveTriangulation buildAdaptiveTriangulation(const SubdivisionHierarchy& h, format::Wavelet wavelet,
+                                                 const std::vector<std::vector<std::uint8_t>>& nonzero);
+
+} // namespace mrmesh::decode
