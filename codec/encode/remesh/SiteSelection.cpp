@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <unordered_map>
 
 namespace mrmesh {
 
@@ -38,22 +39,47 @@ class SiteSelector {
                 if (mesh.isBoundaryHalfedge(h)) faceOnBoundaryEdge_[f] = true;
                 if (mesh.isBoundaryVertex(mesh.from(h))) faceOnBoundaryVertex_[f] = true;
             }
+        sitesAround_.assign(mesh.vertexCount(), 0);
+        isHub_.assign(mesh.vertexCount(), false);
+        faceAtHub_.assign(nf, false);
+        for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+            std::uint32_t faces = 0;
+            mesh.forEachOutgoing(v, [&](HalfedgeId) { ++faces; });
+            if (faces <= kHubValence) continue;
+            isHub_[v] = true;
+            mesh.forEachOutgoing(v, [&](HalfedgeId h) { faceAtHub_[HalfedgeMesh::face(h)] = true; });
+        }
+        countedTile_.assign(nf, kInvalidId);
+        valenceRepairs_.assign(mesh.vertexCount(), 0);
     }
 
     VoronoiTiling run();
 
   private:
-    IncrementalVoronoi::Join canJoin(FaceId f, std::uint32_t t);
+    IncrementalVoronoi::Join canJoin(FaceId f, std::uint32_t t) {
+        IncrementalVoronoi::Join j = decideJoin(f, t);
+        // Accepted, the face moves to t as soon as this returns.
+        if (j == IncrementalVoronoi::Join::Accept && faceAtHub_[f]) moved_.push_back(f);
+        return j;
+    }
+    IncrementalVoronoi::Join decideJoin(FaceId f, std::uint32_t t);
     FaceId resolveBoundaryContact(FaceId f, std::uint32_t t) const;
     HalfedgeId previousBoundaryHalfedge(HalfedgeId h) const;
     double fanPathCost(VertexId v, FaceId from, FaceId to) const;
-    bool touches(VertexId v, std::uint32_t t, FaceId except) const;
+    bool touches(VertexId v, std::uint32_t t, FaceId except);
     void removeSite(FaceId f);
     bool available(FaceId f) const { return !voronoi_->isSite(f) && !banned_[f]; }
     void addSite(FaceId f) {
         voronoi_->addSite(f);
         siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
+        noteSite(f);
     }
+    // Every site, added here or by growth, passes through here once.
+    void noteSite(FaceId f) {
+        for (VertexId v : mesh_.triangles()[f]) ++sitesAround_[v];
+        if (faceAtHub_[f]) moved_.push_back(f);
+    }
+    void syncHubCounts();
     void seedBoundaryLoops(std::mt19937_64& rng);
     FaceId farthestAround(VertexId v, std::uint32_t tile) const;
     bool isBlocked(FaceId f) const {
@@ -69,10 +95,8 @@ class SiteSelector {
     }
     // A face sharing a vertex with a site would make a sliver tile next to it.
     bool nearSite(FaceId f) const {
-        bool near = false;
-        for (VertexId v : mesh_.triangles()[f])
-            mesh_.forEachOutgoing(v, [&](HalfedgeId h) { near |= voronoi_->isSite(HalfedgeMesh::face(h)); });
-        return near;
+        const Triangle& t = mesh_.triangles()[f];
+        return sitesAround_[t[0]] + sitesAround_[t[1]] + sitesAround_[t[2]] > 0;
     }
     FaceId middleOfCut(const TileCut& cut) const;
     FaceId repairFace(const TileViolation& v, const CutStructure& cs) const;
@@ -108,10 +132,26 @@ class SiteSelector {
     static constexpr std::uint32_t kMinSeedsPerLoop = 3, kMaxSeedsPerLoop = 6, kEdgesPerSeed = 24;
     // Rounds of short-cut repairs after the first valid tiling before settling for the last valid one.
     static constexpr std::uint32_t kQualityRounds = 4;
+    static constexpr std::uint64_t kMinRoundCap = 4096, kRoundWork = 1'000'000'000;
     std::vector<FaceId> farthestInTile_, farthestInComponent_;
     std::vector<std::uint32_t> tileSize_;
     std::vector<bool> blockedVertex_;
     bool lastRefusalWasBoundary_ = false;
+    // Around a hub vertex (one of huge valence, e.g. the apex of a fan), scanning the one-ring
+    // for every face that joins a tile there is quadratic in the valence. Per (hub, tile) face
+    // counts answer touches() instead. Growth moves faces between tiles without telling us, but
+    // only through canJoin's Accept, resolveDeferred's kInvalidId and a new site settling into
+    // its own tile: those faces are queued in moved_ and the counts catch up before each query.
+    static constexpr std::uint32_t kHubValence = 32;
+    std::vector<bool> isHub_, faceAtHub_;
+    std::unordered_map<std::uint64_t, std::uint32_t> hubTileFaces_; // (hub << 32 | tile) -> faces
+    std::vector<std::uint32_t> countedTile_;                        // per face at a hub: as counted
+    std::vector<FaceId> moved_;
+    std::vector<std::uint32_t> sitesAround_; // per vertex: site faces around it
+    // Sites added to repair a vertex with more than three tiles, per vertex.
+    std::vector<std::uint32_t> valenceRepairs_;
+    // The test meshes need at most 16 at one vertex.
+    static constexpr std::uint32_t kValenceRepairsPerVertex = 64;
     SiteCounters counters_;
     std::uint32_t removed_ = 0;
 };
@@ -125,12 +165,47 @@ void SiteSelector::removeSite(FaceId f) {
     settledBefore_ += voronoi_->settleCount();
     voronoi_.emplace(graph_);
     siteOnBoundary_.clear();
+    std::fill(sitesAround_.begin(), sitesAround_.end(), 0);
+    hubTileFaces_.clear();
+    std::fill(countedTile_.begin(), countedTile_.end(), kInvalidId);
+    moved_.clear();
     for (FaceId s : sites) addSite(s);
 }
 
-bool SiteSelector::touches(VertexId v, std::uint32_t t, FaceId except) const {
-    bool found = false;
+void SiteSelector::syncHubCounts() {
     const auto& tiles = voronoi_->tileOfFace();
+    std::size_t kept = 0;
+    for (FaceId f : moved_) {
+        const std::uint32_t now = tiles[f];
+        if (now != countedTile_[f]) {
+            for (VertexId v : mesh_.triangles()[f]) {
+                if (!isHub_[v]) continue;
+                const std::uint64_t key = std::uint64_t(v) << 32;
+                if (countedTile_[f] != kInvalidId) {
+                    auto it = hubTileFaces_.find(key | countedTile_[f]);
+                    if (--it->second == 0) hubTileFaces_.erase(it);
+                }
+                if (now != kInvalidId) ++hubTileFaces_[key | now];
+            }
+            countedTile_[f] = now;
+        }
+        // A new site settles into its own tile only when its entry is popped, maybe later.
+        if (voronoi_->isSite(f) && now != voronoi_->tileOfSite(f)) moved_[kept++] = f;
+    }
+    moved_.resize(kept);
+}
+
+bool SiteSelector::touches(VertexId v, std::uint32_t t, FaceId except) {
+    const auto& tiles = voronoi_->tileOfFace();
+    if (isHub_[v]) {
+        syncHubCounts();
+        auto it = hubTileFaces_.find(std::uint64_t(v) << 32 | t);
+        std::uint32_t n = it == hubTileFaces_.end() ? 0 : it->second;
+        const Triangle& e = except == kInvalidId ? Triangle{} : mesh_.triangles()[except];
+        if (except != kInvalidId && tiles[except] == t && (e[0] == v || e[1] == v || e[2] == v)) --n;
+        return n > 0;
+    }
+    bool found = false;
     mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
         FaceId g = HalfedgeMesh::face(h);
         if (g != except && tiles[g] == t) found = true;
@@ -138,7 +213,7 @@ bool SiteSelector::touches(VertexId v, std::uint32_t t, FaceId except) const {
     return found;
 }
 
-IncrementalVoronoi::Join SiteSelector::canJoin(FaceId f, std::uint32_t t) {
+IncrementalVoronoi::Join SiteSelector::decideJoin(FaceId f, std::uint32_t t) {
     using Join = IncrementalVoronoi::Join;
     // Past the budget no face may become a site; the final checks then report the failure.
     if (voronoi_->tileCount() >= maxSites_ || banned_[f]) return Join::Accept;
@@ -495,20 +570,28 @@ VoronoiTiling SiteSelector::run() {
         return result;
     };
 
-    // Every round adds a site or removes one for good (then banned): at most 2 nf rounds.
-    for (std::uint32_t round = 0; round <= 2 * nf; ++round) {
+    // Every round adds a site or removes one for good (then banned): at most 2 nf rounds. Each
+    // round re-checks the whole tiling, so the rounds are also capped by a work budget of face
+    // visits; the meshes seen so far need a few hundred rounds.
+    const std::uint64_t maxRounds =
+        std::min<std::uint64_t>(2 * std::uint64_t(nf) + 1, std::max(kMinRoundCap, kRoundWork / nf));
+    for (std::uint32_t round = 0; round < maxRounds; ++round) {
         // Short-cut repairs get a few rounds to reach a valid tiling again, not an open end.
         if (lastValid && round - lastValidRound > kQualityRounds) return keepLastValid();
         result.rounds = round + 1;
         voronoi_->grow([&](FaceId f, std::uint32_t t) { return canJoin(f, t); },
                        [&](FaceId f, std::uint32_t t) {
                            lastRefusalWasBoundary_ = true;
-                           return resolveBoundaryContact(f, t);
+                           FaceId s = resolveBoundaryContact(f, t);
+                           if (s == kInvalidId && faceAtHub_[f]) moved_.push_back(f); // settles into t
+                           return s;
                        },
                        [&](FaceId f) {
+                           noteSite(f);
                            siteOnBoundary_.push_back(faceOnBoundaryVertex_[f]);
                            ++(lastRefusalWasBoundary_ ? counters_.growthBoundary : counters_.growthDisk);
                        });
+        syncHubCounts(); // keeps moved_ short when no hub was asked about
         const std::uint32_t nt = voronoi_->tileCount();
         TileTopology topo = analyzeTileTopology(mesh_, voronoi_->tileOfFace(), nt);
         computeFarthest();
@@ -567,6 +650,11 @@ VoronoiTiling SiteSelector::run() {
                            ? farthestAround(v.vertex, v.tile)
                            : repairFace(v, cs);
             if (f == kInvalidId && v.kind == TileViolationKind::NotDisk) f = farthestInTile_[v.tile];
+            // A vertex that keeps asking for sites is one where a new site only adds a tile: at a
+            // hub every face touches the vertex, so each new tile is one more wedge of its fan.
+            // Only removing sites helps there, and repairing first would take a round per face.
+            const bool valenceRepair = v.kind == TileViolationKind::VertexValence;
+            if (valenceRepair && valenceRepairs_[v.vertex] >= kValenceRepairsPerVertex) f = kInvalidId;
             if (f == kInvalidId) {
                 // No new site can repair it: remove the site that is in the way, once per face.
                 FaceId victim = removalFor(v, cs);
@@ -597,13 +685,15 @@ VoronoiTiling SiteSelector::run() {
                 return fail(std::string(tileViolationName(v.kind)) + ": site budget exhausted", &topo,
                             nullptr);
             tileRepaired[t] = true;
+            if (valenceRepair) ++valenceRepairs_[v.vertex];
             addSite(f);
             ++counters_.repairs[std::size_t(v.kind)];
             ++added;
         }
         if (added == 0 && !removedThisRound) return fail("no repair possible", &topo, nullptr);
     }
-    return fail("site selection did not converge", nullptr, nullptr);
+    return fail("site selection did not converge within " + std::to_string(maxRounds) + " rounds", nullptr,
+                nullptr);
 }
 
 } // namespace

@@ -18,7 +18,10 @@
 // site can repair a violation (a boundary tile whose only boundary edge is its site's, or a
 // vertex surrounded by sites), the site in the way is removed and the diagram rebuilt from the
 // remaining sites. A removed face never becomes a site again, so removals are bounded by the
-// face count.
+// face count. A vertex that has had many sites added for it and still has more than three
+// tiles (a hub of huge valence: every new site there is one more wedge of its fan) is treated
+// the same way. The rounds are bounded (2 nf, and a work budget); past that the result is not
+// satisfied.
 //
 // The short-cut rule only runs on valid tilings; when its repairs lead into an unrepairable
 // tiling, or do not give a valid one again within a few rounds, the last valid tiling is the
