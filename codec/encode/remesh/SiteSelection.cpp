@@ -4,6 +4,7 @@
 
 #include "codec/encode/remesh/DualGraph.h"
 #include "codec/encode/remesh/VoronoiTiles.h"
+#include "mesh/Error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +52,7 @@ class SiteSelector {
         }
         countedTile_.assign(nf, kInvalidId);
         valenceRepairs_.assign(mesh.vertexCount(), 0);
+        valenceRemovals_.assign(mesh.vertexCount(), 0);
     }
 
     VoronoiTiling run();
@@ -152,6 +154,9 @@ class SiteSelector {
     std::vector<std::uint32_t> valenceRepairs_;
     // The test meshes need at most 16 at one vertex.
     static constexpr std::uint32_t kValenceRepairsPerVertex = 64;
+    // Enough for a fan's surplus tiles (seeds plus repairs) to be removed down to three.
+    static constexpr std::uint32_t kValenceRemovalsPerVertex = 2 * kValenceRepairsPerVertex;
+    std::vector<std::uint32_t> valenceRemovals_;
     SiteCounters counters_;
     std::uint32_t removed_ = 0;
 };
@@ -654,7 +659,21 @@ VoronoiTiling SiteSelector::run() {
             // hub every face touches the vertex, so each new tile is one more wedge of its fan.
             // Only removing sites helps there, and repairing first would take a round per face.
             const bool valenceRepair = v.kind == TileViolationKind::VertexValence;
-            if (valenceRepair && valenceRepairs_[v.vertex] >= kValenceRepairsPerVertex) f = kInvalidId;
+            const bool hub = valenceRepair && valenceRepairs_[v.vertex] >= kValenceRepairsPerVertex;
+            if (hub) {
+                f = kInvalidId;
+                // Removals at a hub that still never leave it with at most three tiles: the
+                // tiling alternates between too few tiles elsewhere and one too many here (a
+                // closed cone), each time banning a face. That would go on for about a round per
+                // face, and midpoint refinement keeps the hub's valence, so give up clearly.
+                if (++valenceRemovals_[v.vertex] > kValenceRemovalsPerVertex)
+                    throwMeshError("site selection: vertex " + std::to_string(v.vertex) + " (" +
+                                   std::to_string(mesh_.valence(v.vertex)) +
+                                   " edges) still has more than three tiles after " +
+                                   std::to_string(kValenceRepairsPerVertex) + " sites added and " +
+                                   std::to_string(kValenceRemovalsPerVertex) +
+                                   " removed for it; a hub of such valence cannot be tiled, split its fan");
+            }
             if (f == kInvalidId) {
                 // No new site can repair it: remove the site that is in the way, once per face.
                 FaceId victim = removalFor(v, cs);

@@ -20,8 +20,9 @@
 // remaining sites. A removed face never becomes a site again, so removals are bounded by the
 // face count. A vertex that has had many sites added for it and still has more than three
 // tiles (a hub of huge valence: every new site there is one more wedge of its fan) is treated
-// the same way. The rounds are bounded (2 nf, and a work budget); past that the result is not
-// satisfied.
+// the same way; when removals for it do not help either, selectVoronoiTiles throws Error(Mesh)
+// naming the vertex. The rounds are bounded (2 nf, and a work budget); past that the result is
+// not satisfied.
 //
 // The short-cut rule only runs on valid tilings; when its repairs lead into an unrepairable
 // tiling, or do not give a valid one again within a few rounds, the last valid tiling is the
