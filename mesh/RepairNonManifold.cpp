@@ -1,6 +1,7 @@
 #include "mesh/RepairNonManifold.h"
 
 #include "mesh/DescribeVertex.h"
+#include "mesh/Error.h"
 #include "mesh/PairFacesAtEdges.h"
 #include "mesh/UnionFind.h"
 
@@ -149,9 +150,18 @@ NonManifoldRepair repairNonManifold(TriangleMesh& mesh, const EdgeIncidence& edg
     UnionFind fans = fansOf(t, partner);
     if (repair && !nonManifold.empty()) {
         // Every round that changes something removes pairs, so the loop ends; in practice
-        // after one or two rounds.
+        // after one or two rounds. Each round recomputes the fans of the whole mesh, so the
+        // bound (one round per half-edge at a non-manifold edge, and one more) is checked rather
+        // than trusted: a bug would otherwise be a silent quadratic hang.
+        std::uint64_t maxRounds = 1;
+        for (std::uint32_t e : nonManifold) maxRounds += edges.halfEdges(e).size();
         CoincidenceSeparator separator(t, edges, nonManifold, mesh.positions.size());
-        while (separator.round(fans, partner, result.isolatedFaces)) fans = fansOf(t, partner);
+        for (std::uint64_t rounds = 1; separator.round(fans, partner, result.isolatedFaces); ++rounds) {
+            if (rounds >= maxRounds)
+                throwMeshError("non-manifold repair did not settle within " + std::to_string(maxRounds) +
+                               " rounds");
+            fans = fansOf(t, partner);
+        }
         for (std::uint32_t e : nonManifold) {
             std::uint64_t pairs = 0;
             for (std::uint32_t h : edges.halfEdges(e)) {

@@ -107,6 +107,23 @@ TriangleMesh icosphere(int subdivisions, double radius) {
     return s;
 }
 
+TriangleMesh cone(int segments, bool closed) {
+    TriangleMesh c;
+    c.positions.push_back({0, 0, 1});
+    for (int i = 0; i < segments; ++i) {
+        const double a = 2 * std::numbers::pi * i / segments;
+        c.positions.push_back({std::cos(a), std::sin(a), 0});
+    }
+    const VertexId bottom = VertexId(segments + 1);
+    if (closed) c.positions.push_back({0, 0, 0});
+    for (int i = 0; i < segments; ++i) {
+        const VertexId a = VertexId(1 + i), b = VertexId(1 + (i + 1) % segments);
+        c.triangles.push_back({0, a, b});
+        if (closed) c.triangles.push_back({bottom, b, a});
+    }
+    return c;
+}
+
 TriangleMesh translated(TriangleMesh mesh, const Vec3& offset) {
     for (Vec3& p : mesh.positions) p += offset;
     return mesh;

@@ -13,6 +13,9 @@ TriangleMesh grid(int nx, int ny, double size = 1.0);          // planar square 
 TriangleMesh icosphere(int subdivisions, double radius = 1.0); // closed, genus 0
 TriangleMesh twoComponents();                                  // a tetrahedron and a translated cube
 TriangleMesh pinchedTetrahedra();                              // two tetrahedra sharing one vertex
+// A fan of `segments` triangles around the apex (0,0,1) over the unit circle in z = 0: one
+// vertex of valence `segments`. Open, it is a disk; closed, a second fan under it (another hub).
+TriangleMesh cone(int segments, bool closed);
 TriangleMesh translated(TriangleMesh mesh, const Vec3& offset);
 TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b);
 

@@ -133,7 +133,20 @@ std::vector<VertexId> boundaryChain(const HalfedgeMesh& he, const std::vector<Ha
 
 } // namespace
 
-std::string regionProblem(const DelaunayComplex& complex, std::uint32_t face) {
+namespace {
+
+// Per vertex of the region mesh: whether it is a base vertex (K⁰ vertex on M).
+std::vector<bool> baseVertexMarks(const DelaunayComplex& complex) {
+    std::vector<bool> mark(complex.mesh.positions.size(), false);
+    for (VertexId v : complex.vertexOnMesh)
+        if (v < mark.size()) mark[v] = true;
+    return mark;
+}
+
+// regionProblem with the base vertices marked once for all faces: scanning every base vertex
+// for every face was O(faces × vertices); the region's own boundary is scanned instead.
+std::string regionProblem(const DelaunayComplex& complex, std::uint32_t face,
+                          const std::vector<bool>& isBase) {
     RegionPatch rp = extractRegionPatch(complex.mesh, complex.mesh.facesOfLabel[face]);
     if (!rp.ok()) return "region " + std::to_string(face) + " is not a disk: " + rp.problem;
     std::unordered_map<VertexId, std::uint32_t> loopOf;
@@ -153,10 +166,16 @@ std::string regionProblem(const DelaunayComplex& complex, std::uint32_t face) {
     std::unordered_set<VertexId> mine{complex.vertexOnMesh[complex.faces[face][0]],
                                       complex.vertexOnMesh[complex.faces[face][1]],
                                       complex.vertexOnMesh[complex.faces[face][2]]};
-    for (VertexId v : complex.vertexOnMesh)
-        if (!mine.count(v) && loopOf.count(v))
+    for (const auto& [v, i] : loopOf)
+        if (v < isBase.size() && isBase[v] && !mine.count(v))
             return "region " + std::to_string(face) + " has a fourth base vertex on its boundary";
     return {};
+}
+
+} // namespace
+
+std::string regionProblem(const DelaunayComplex& complex, std::uint32_t face) {
+    return regionProblem(complex, face, baseVertexMarks(complex));
 }
 
 DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const HalfedgeMesh& he,
@@ -361,8 +380,9 @@ DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const Half
     }
     for (FaceId f = 0; f < w.triangles.size(); ++f) w.label[f] = faceOfRegion[region[f]];
     w.rebuildLabelLists(faceCount);
+    const std::vector<bool> isBase = baseVertexMarks(dc);
     for (std::uint32_t f = 0; f < faceCount; ++f) {
-        std::string problem = regionProblem(dc, f);
+        std::string problem = regionProblem(dc, f, isBase);
         if (!problem.empty()) throwMeshError(problem);
     }
     return dc;
