@@ -91,7 +91,7 @@ TEST_CASE("remeshASmallFanIsThreeWedges") {
     CHECK(o.exitCode == 0);
 }
 
-TEST_CASE("remeshHubsOfValenceSixtyThousandEnd") {
+TEST_CASE("remeshHubsOfValenceSixtyThousandEnd" * doctest::test_suite("slow")) {
     for (bool closed : {false, true}) {
         Outcome o = remeshWorksOrFailsCleanly(writeObj("cone60k.obj", cone(60000, closed)), "1%");
         // The closed cone's two hubs alternate between too few tiles and one too many at the apex.
