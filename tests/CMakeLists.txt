@@ -6,12 +6,14 @@ file(GLOB MRMESH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(mrmesh_tests ${MRMESH_TEST_SOURCES})
 target_include_directories(mrmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrmesh_tests PRIVATE mrmesh_encode mrmesh_convert mrmesh_measure mrmesh_mesh doctest::doctest
+target_link_libraries(mrmesh_tests PRIVATE mrmesh_encode mrmesh_decode mrmesh_convert mrmesh_measure mrmesh_mesh doctest::doctest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(mrmesh_tests PRIVATE
   MRMESH_SHARED_MESHES_DIR="${MRMESH_SHARED_MESHES}"
   MRMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRMESH_CLI_PATH="$<TARGET_FILE:mrmesh>")
+# The format tests check kFormatVersion against the "Format version:" line of the spec.
+target_compile_definitions(mrmesh_tests PRIVATE MRMESH_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
 add_dependencies(mrmesh_tests mrmesh)
 doctest_discover_tests(mrmesh_tests
   ADD_LABELS 1

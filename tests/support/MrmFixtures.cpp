@@ -1,0 +1,203 @@
+#include "support/MrmFixtures.h"
+
+#include "format/ByteIO.h"
+#include "format/Crc32.h"
+#include "format/MrmWriter.h"
+
+#include <doctest/doctest.h>
+#include <zstd.h>
+
+#include <bit>
+#include <cstring>
+
+namespace mrmesh::test {
+
+using namespace mrmesh::format;
+
+namespace {
+
+MrmFile octahedronBase(int levels) {
+    MrmFile f;
+    Header& h = f.header;
+    h.wavelet = Wavelet::Lifted;
+    h.levels = levels;
+    h.componentCount = 1;
+    h.boxMin = {-1, -1, -1};
+    h.boxMax = {1, 1, 1};
+    h.epsilon1 = 0.001;
+    h.epsilon2 = 0.01;
+    h.origin = {0, 0, 0};
+    h.baseStep = 0.5;
+    for (int j = 0; j < levels; ++j) h.levelStep.push_back(0.01 / double(1 << j));
+    f.base.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    f.base.positions = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+    Checkpoint c0;
+    c0.faces = 8;
+    c0.vertices = 6;
+    c0.level = kNoLevel;
+    c0.errorBound = 0.5;
+    f.checkpoints.push_back(c0);
+    f.name = "octahedron.obj";
+    return f;
+}
+
+} // namespace
+
+MrmFile octahedronFile() {
+    MrmFile f = octahedronBase(2);
+    auto seg = [](std::uint8_t level, std::vector<std::uint32_t> edges, std::vector<QuantizedVec> values) {
+        Segment s;
+        s.level = level;
+        s.edges = std::move(edges);
+        s.values = std::move(values);
+        return s;
+    };
+    f.segments.push_back(seg(0, {0, 3, 5, 11}, {{1, -2, 3}, {0, 0, 7}, {-64, 65, 0}, {1000, -1000, 1}}));
+    f.segments.push_back(seg(0, {1, 2, 7}, {{0, 0, -1}, {12345, 0, 0}, {3, 3, 3}}));
+    f.segments.push_back(seg(1, {0, 10, 47}, {{INT32_MIN, INT32_MAX, 0}, {-1, 1, -1}, {8191, -8192, 8192}}));
+    f.segments.push_back(seg(1, {}, {}));
+    f.segments.push_back(seg(1, {5, 20}, {{2, 0, 0}, {0, -5, 0}}));
+    const std::uint64_t faces[] = {20, 32, 60, 60, 70}, vertices[] = {12, 18, 33, 33, 38};
+    const double bounds[] = {0.3, 0.2, 0.25, 0.25, 0.01};
+    for (std::size_t k = 0; k < f.segments.size(); ++k) {
+        Checkpoint c;
+        c.faces = faces[k];
+        c.vertices = vertices[k];
+        c.level = f.segments[k].level;
+        c.errorBound = bounds[k];
+        f.checkpoints.push_back(c);
+    }
+    return f;
+}
+
+MrmFile octahedronBaseOnly() {
+    MrmFile f = octahedronBase(0);
+    f.name.clear();
+    return f;
+}
+
+std::vector<std::uint8_t> writeOrFail(MrmFile file) {
+    std::vector<std::uint8_t> out;
+    Status s = writeMrm(file, out);
+    REQUIRE_MESSAGE(s.ok(), s.message);
+    return out;
+}
+
+std::vector<RawChunk> splitChunks(const std::vector<std::uint8_t>& file) {
+    std::vector<RawChunk> chunks;
+    REQUIRE(file.size() >= kPreambleSize);
+    std::size_t pos = kPreambleSize;
+    while (pos < file.size()) {
+        REQUIRE(file.size() - pos >= kChunkOverhead);
+        RawChunk c;
+        std::memcpy(c.type.data(), &file[pos], 4);
+        const std::uint32_t length = loadU32(&file[pos + 4]);
+        REQUIRE(file.size() - pos - kChunkOverhead >= length);
+        c.payload.assign(file.begin() + std::ptrdiff_t(pos + 8),
+                         file.begin() + std::ptrdiff_t(pos + 8 + length));
+        chunks.push_back(std::move(c));
+        pos += kChunkOverhead + length;
+    }
+    return chunks;
+}
+
+std::vector<std::uint8_t> joinChunks(const std::vector<RawChunk>& chunksIn, bool fixOffsets,
+                                     std::uint32_t version) {
+    std::vector<RawChunk> chunks = chunksIn;
+    if (fixOffsets) {
+        std::vector<std::uint64_t> ends; // end of CKPT, then of each SEGM
+        std::uint64_t pos = kPreambleSize;
+        std::size_t ckpt = chunks.size();
+        for (std::size_t i = 0; i < chunks.size(); ++i) {
+            pos += kChunkOverhead + chunks[i].payload.size();
+            if (chunks[i].type == kCkpt) ckpt = i, ends.push_back(pos);
+            if (chunks[i].type == kSegm && ckpt < i) ends.push_back(pos);
+        }
+        if (ckpt < chunks.size())
+            for (std::size_t k = 0;
+                 k < ends.size() && (k + 1) * kCheckpointSize <= chunks[ckpt].payload.size(); ++k)
+                putU64(chunks[ckpt].payload, k * kCheckpointSize, ends[k]);
+    }
+    std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end());
+    ByteWriter w(out);
+    w.u32(version);
+    for (const RawChunk& c : chunks) {
+        w.bytes(c.type.data(), 4);
+        w.u32(std::uint32_t(c.payload.size()));
+        w.bytes(c.payload.data(), c.payload.size());
+        w.u32(crc32(c.payload.data(), c.payload.size(), crc32(c.type.data(), 4)));
+    }
+    return out;
+}
+
+std::vector<std::size_t> chunkEnds(const std::vector<std::uint8_t>& file) {
+    std::vector<std::size_t> ends;
+    std::size_t pos = kPreambleSize;
+    for (const RawChunk& c : splitChunks(file)) ends.push_back(pos += kChunkOverhead + c.payload.size());
+    return ends;
+}
+
+std::size_t findChunk(const std::vector<RawChunk>& chunks, const ChunkType& type, std::size_t nth) {
+    for (std::size_t i = 0; i < chunks.size(); ++i)
+        if (chunks[i].type == type && nth-- == 0) return i;
+    FAIL("no chunk " << describe(type));
+    return 0;
+}
+
+std::vector<std::uint8_t> zstdFrame(const std::vector<std::uint8_t>& content, bool withContentSize) {
+    ZSTD_CCtx* cctx = ZSTD_createCCtx();
+    ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
+    ZSTD_CCtx_setParameter(cctx, ZSTD_c_contentSizeFlag, withContentSize ? 1 : 0);
+    std::vector<std::uint8_t> frame(ZSTD_compressBound(content.size()));
+    const std::size_t n = ZSTD_compress2(cctx, frame.data(), frame.size(), content.data(), content.size());
+    ZSTD_freeCCtx(cctx);
+    REQUIRE(!ZSTD_isError(n));
+    frame.resize(n);
+    return frame;
+}
+
+std::vector<std::uint8_t> zstdContent(const std::vector<std::uint8_t>& frame) {
+    const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
+    REQUIRE(size < (1ull << 30));
+    std::vector<std::uint8_t> content(size);
+    REQUIRE(ZSTD_decompress(content.data(), content.size(), frame.data(), frame.size()) == size);
+    return content;
+}
+
+std::vector<std::uint8_t> segmentPayload(std::uint8_t level, const std::vector<std::uint32_t>& edges,
+                                         const std::vector<QuantizedVec>& values) {
+    std::vector<std::uint8_t> payload, content;
+    ByteWriter pw(payload), cw(content);
+    pw.u8(level);
+    pw.u32(std::uint32_t(edges.size()));
+    if (edges.empty()) return payload;
+    for (std::size_t i = 0; i < edges.size(); ++i) cw.varint(i == 0 ? edges[0] : edges[i] - edges[i - 1] - 1);
+    for (int axis = 0; axis < 3; ++axis)
+        for (const auto& v : values) cw.svarint(v[axis]);
+    const auto frame = zstdFrame(content);
+    pw.bytes(frame.data(), frame.size());
+    return payload;
+}
+
+void putU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) {
+    REQUIRE(at + 4 <= bytes.size());
+    storeU32(&bytes[at], v);
+}
+void putU64(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint64_t v) {
+    REQUIRE(at + 8 <= bytes.size());
+    for (int i = 0; i < 8; ++i) bytes[at + i] = std::uint8_t(v >> (8 * i));
+}
+void putF64(std::vector<std::uint8_t>& bytes, std::size_t at, double v) {
+    putU64(bytes, at, std::bit_cast<std::uint64_t>(v));
+}
+std::uint64_t getU64(const std::vector<std::uint8_t>& bytes, std::size_t at) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= std::uint64_t(bytes[at + i]) << (8 * i);
+    return v;
+}
+
+std::string describe(const ChunkType& t) {
+    return std::string(t.begin(), t.end());
+}
+
+} // namespace mrmesh::test
