@@ -8,16 +8,21 @@
 #include "format/MrmFile.h"
 #include "format/Status.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 namespace mrmesh::decode {
 
 enum class LodMode {
-    Complete,  // the last checkpoint the data reached (the whole file, or a prefix's last one)
-    Level,     // the uniform mesh K^level with every coefficient of the levels below
-    Tolerance, // the first checkpoint whose error bound is ≤ tolerance
-    Faces,     // the last checkpoint whose face count is ≤ faces
+    Complete, // the last checkpoint the data reached (the whole file, or a prefix's last one)
+    // The uniform mesh K^level with every coefficient of the levels below: the last checkpoint
+    // of level - 1 (BadRequest when a prefix has not reached it).
+    Level,
+    Tolerance, // the first reached checkpoint whose error bound is ≤ tolerance
+    // The last reached checkpoint whose output has ≤ faces triangles: CKPT.faces, or r·4^depth
+    // when DecodeOptions::adaptive is false.
+    Faces,
 };
 
 struct LodRequest {
@@ -28,12 +33,16 @@ struct LodRequest {
 };
 
 struct DecodeOptions {
-    std::uint64_t maxFaces = 1ull << 28; // refuse larger outputs before allocating
+    // Refuse, before allocating, outputs whose hierarchy K^depth has more faces (r·4^depth,
+    // what synthesis needs even when the adaptive output is far smaller).
+    std::uint64_t maxFaces = 1ull << 28;
     bool adaptive = true; // Complete/Tolerance/Faces: §11 triangulation; false: uniform K^depth
 };
 
 class LodDecoder {
   public:
+    // On failure the decoder holds no output (counts 0). Invalid also covers a decoded
+    // checkpoint whose CKPT faces or vertices disagree with its coefficients (adaptive output).
     format::Status prepare(const format::MrmFile& file, const LodRequest& request,
                            const DecodeOptions& options = {});
 
@@ -51,8 +60,9 @@ class LodDecoder {
     void writeNormals(float* out) const;
 
   private:
-    std::vector<Vec3d> positions_; // output vertices
-    std::vector<Face> triangles_;  // output indices
+    std::vector<Vec3d> positions_;              // output vertices
+    std::vector<Face> triangles_;               // output indices
+    std::vector<std::array<float, 3>> normals_; // computed in prepare(): writing cannot fail
     std::uint32_t checkpoint_ = 0;
     double errorBound_ = 0;
     int level_ = 0;
