@@ -42,6 +42,7 @@ add_subdirectory(convert)
 add_subdirectory(measure)
 
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(BUILD_TESTING)
   find_package(doctest REQUIRED)

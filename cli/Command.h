@@ -15,5 +15,8 @@ void addCheckCommand(CLI::App& app, Context& ctx);
 void addConvertCommand(CLI::App& app, Context& ctx);
 void addCompareCommand(CLI::App& app, Context& ctx);
 void addRemeshCommand(CLI::App& app, Context& ctx);
+void addEncodeCommand(CLI::App& app, Context& ctx);
+void addDecodeCommand(CLI::App& app, Context& ctx);
+void addInfoCommand(CLI::App& app, Context& ctx);
 
 } // namespace mrmesh::cli

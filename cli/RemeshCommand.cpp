@@ -1,5 +1,6 @@
 // mrmesh remesh IN OUT: Eck et al. §3-7, a subdivision-connectivity remesh within ε1.
 #include "cli/Command.h"
+#include "cli/PeakMemory.h"
 #include "cli/Progress.h"
 #include "cli/Tolerance.h"
 #include "codec/encode/remesh/Remesher.h"
@@ -10,8 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/resource.h>
-
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,12 +28,6 @@ struct RemeshCommandOptions {
     int maxLevel = 7;
     std::string statsPath, debugDir;
 };
-
-std::uint64_t peakMemoryBytes() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return std::uint64_t(usage.ru_maxrss) * 1024; // Linux reports kilobytes
-}
 
 // A mesh plus polylines (each becomes a chain of extra vertices joined by coloured edges).
 ColoredMesh withPolylines(const TriangleMesh& mesh, const std::vector<Rgb>& faceColors,
@@ -104,6 +98,9 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     TriangleMesh mesh = cleanMesh(imported.mesh, CleanOptions{}, report);
     if (!report.refusal.empty()) throwMeshError(o.input + ": " + report.refusal);
     const double diagonal = surfaceBoundingBox(mesh).diagonal();
+    if (!std::isfinite(diagonal))
+        throwMeshError(o.input +
+                       ": the bounding-box diagonal overflows double precision (coordinates near 1e308)");
     options.epsilon1 = eps1.absolute(diagonal);
     if (!(options.epsilon1 > 0)) throw Error(ErrorKind::Usage, "--eps1 must be positive");
 

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
     cli::addConvertCommand(app, ctx);
     cli::addCompareCommand(app, ctx);
     cli::addRemeshCommand(app, ctx);
+    cli::addEncodeCommand(app, ctx);
+    cli::addDecodeCommand(app, ctx);
+    cli::addInfoCommand(app, ctx);
 
     try {
         app.parse(argc, argv);

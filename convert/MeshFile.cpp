@@ -18,7 +18,9 @@ struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
-std::vector<std::uint8_t> readWholeFile(const std::string& path) {
+} // namespace
+
+std::vector<std::uint8_t> readFileBytes(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throwIoError(path, "is a directory");
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
@@ -48,14 +50,12 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path) {
     return bytes;
 }
 
-} // namespace
-
 ImportedMesh readMeshFile(const std::string& path) {
     MeshFileFormat format = meshFormatFromPath(path);
     if (!canReadMeshFormat(format))
         throw Error(ErrorKind::Usage,
                     path + ": unknown mesh file extension (expected .obj .ply .off .stl .gltf .glb .drc)");
-    std::vector<std::uint8_t> bytes = readWholeFile(path);
+    std::vector<std::uint8_t> bytes = readFileBytes(path);
     std::span<const std::uint8_t> data(bytes);
     std::string baseDir = std::filesystem::path(path).parent_path().string();
     switch (format) {

@@ -28,6 +28,8 @@ ImportedMesh readMeshFile(const std::string& path);
 void writeMeshFile(const std::string& path, const TriangleMesh& mesh);
 // Writes bytes to a file; Error(Io) naming the file on failure.
 void writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
+// The whole file, up to kMaxMeshFileBytes; Error(Io) otherwise.
+std::vector<std::uint8_t> readFileBytes(const std::string& path);
 
 // In-memory readers, the entry points of the fuzz targets and the robustness tests. `name`
 // is used in error messages only. `baseDir` is where a .gltf looks for external buffers.

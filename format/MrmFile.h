@@ -62,6 +62,12 @@ struct Segment { // SEGM, §7
     std::vector<QuantizedVec> values; // same length as edges
 };
 
+struct ChunkExtent { // where the reader found a chunk (for `mrmesh info`)
+    std::string type;
+    std::uint64_t offset = 0; // of its type field
+    std::uint64_t bytes = 0;  // header, payload and CRC
+};
+
 struct MrmFile {
     Header header;
     BaseComplexChunk base;
@@ -71,6 +77,7 @@ struct MrmFile {
     // Reading: the last checkpoint the data reached (segments.size()), and whether MEND was seen.
     std::uint32_t reachedCheckpoint = 0;
     bool complete = false;
+    std::vector<ChunkExtent> chunks; // filled by the reader, in file order
 };
 
 } // namespace mrmesh::format

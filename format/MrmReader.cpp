@@ -179,6 +179,7 @@ Status Reader::readChunk(bool& stop) {
     } else { // MEND: checkExtent has seen that it is expected and empty
         stage_ = Stage::Done;
     }
+    out_.chunks.push_back({typeName(type), pos_, kChunkOverhead + length});
     pos_ = std::size_t(chunkEnd);
     return s;
 }

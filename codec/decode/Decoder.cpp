@@ -190,7 +190,7 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
     std::vector<Face> baseFaces(f.base.faces.begin(), f.base.faces.end());
     SubdivisionHierarchy h;
     if (Status s = buildSubdivisionHierarchy(baseFaces, std::uint32_t(f.base.positions.size()), depth,
-                                             options.maxFaces, h);
+                                             options.maxFaces, h, uniform);
         !s.ok())
         return s;
     const std::vector<std::uint64_t> edgeCounts = format::edgeCountsPerLevel(h.levels[0].edgeCount(), r, J);

@@ -33,11 +33,6 @@ inline std::vector<std::uint8_t> bytesOf(const std::string& s) {
     return {s.begin(), s.end()};
 }
 
-inline std::vector<std::uint8_t> readFileBytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
 // Appends fixed-size values in a chosen byte order, to build binary PLY, OFF and STL files.
 struct BinaryBuilder {
     std::vector<std::uint8_t> bytes;

@@ -1,0 +1,5 @@
+# Benchmarks, run by hand (never by ctest): their numbers go into the RESULTS.md files.
+add_executable(mrmesh_bench_decode_speed decode_speed.cpp)
+target_link_libraries(mrmesh_bench_decode_speed PRIVATE mrmesh_decode draco::draco_static)
+set_target_properties(mrmesh_bench_decode_speed PROPERTIES OUTPUT_NAME decode-speed
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
