@@ -1,7 +1,9 @@
 // mrmesh encode IN OUT.mrm: clean, remesh (Eck et al. §3-7), analyse and compress (App. A).
 #include "cli/Command.h"
+#include "cli/MrmInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
+#include "cli/SamplingOption.h"
 #include "cli/Tolerance.h"
 #include "codec/encode/EncodeMesh.h"
 #include "convert/MeshIO.h"
@@ -25,6 +27,7 @@ struct EncodeCommandOptions {
     std::string input, output;
     std::string eps1 = "0.5%", eps2 = "0.7%";
     std::string wavelet = "lifted";
+    std::string sampling = "hybrid";
     int maxLevel = 7;
     std::string statsPath;
 };
@@ -41,6 +44,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     if (o.maxLevel < 0 || o.maxLevel > 12)
         throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
     options.remesh.maxLevel = o.maxLevel;
+    options.remesh.resampling.strategy = parseSampling(o.sampling);
 
     Progress progress(ctx.quiet);
     progress.stage("reading " + o.input);
@@ -78,6 +82,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
         j["level"] = r.file.header.levels;
         j["remesh_faces"] = r.remesh.remesh.mesh.triangles.size();
         j["wavelet"] = o.wavelet;
+        j["sampling"] = o.sampling;
         j["coefficients"] = r.file.header.coefficientCount;
         j["coefficient_candidates"] = r.compression.candidates;
         j["faces"] = last.faces;
@@ -91,15 +96,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
         j["eps_bound"] = last.errorBound;
         j["quantization_step"] = r.compression.step;
         j["quantization_error"] = r.compression.quantizationError;
-        nlohmann::json checkpoints = nlohmann::json::array();
-        for (const format::Checkpoint& c : r.file.checkpoints)
-            checkpoints.push_back({{"coefficients", c.coefficients},
-                                   {"faces", c.faces},
-                                   {"vertices", c.vertices},
-                                   {"bytes", c.endOffset},
-                                   {"level", c.level == format::kNoLevel ? -1 : int(c.level)},
-                                   {"error_bound", c.errorBound}});
-        j["checkpoints"] = checkpoints;
+        j["checkpoints"] = checkpointsJson(r.file.checkpoints);
         nlohmann::json seconds;
         seconds["clean"] = cleanSeconds;
         for (const auto& [name, s] : r.remesh.seconds) seconds["remesh_" + name] = s;
@@ -138,6 +135,8 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
         ->default_str("0.7%");
     cmd->add_option("--wavelet", o->wavelet, "Wavelet family: lifted (Lounsbery) or lazy")
         ->default_str("lifted");
+    cmd->add_option("--sampling", o->sampling, "Knot placement of the remesh: hybrid, param or geom")
+        ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->callback([o, &ctx] { ctx.exitCode = runEncode(*o, ctx); });

@@ -54,15 +54,7 @@ int runInfo(const InfoCommandOptions& o, const Context&) {
             levels.push_back(
                 {{"level", l}, {"coefficients", levelCoefficients[l]}, {"bytes", levelBytes[l]}});
         j["coefficient_levels"] = levels;
-        nlohmann::json checkpoints = nlohmann::json::array();
-        for (const format::Checkpoint& c : cps)
-            checkpoints.push_back({{"coefficients", c.coefficients},
-                                   {"faces", c.faces},
-                                   {"vertices", c.vertices},
-                                   {"bytes", c.endOffset},
-                                   {"level", c.level == format::kNoLevel ? -1 : int(c.level)},
-                                   {"error_bound", c.errorBound}});
-        j["checkpoints"] = checkpoints;
+        j["checkpoints"] = checkpointsJson(cps);
         std::printf("%s\n", j.dump(2).c_str());
         return 0;
     }

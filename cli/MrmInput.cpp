@@ -1,3 +1,4 @@
+// The .mrm side of the CLI: reading files, describing their status and checkpoints.
 #include "cli/MrmInput.h"
 
 #include "convert/MeshIO.h"
@@ -49,6 +50,18 @@ std::string describeStatus(const format::Status& s) {
         break;
     }
     return std::string(what) + ": " + s.message;
+}
+
+nlohmann::json checkpointsJson(const std::vector<format::Checkpoint>& checkpoints) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const format::Checkpoint& c : checkpoints)
+        list.push_back({{"coefficients", c.coefficients},
+                        {"faces", c.faces},
+                        {"vertices", c.vertices},
+                        {"bytes", c.endOffset},
+                        {"level", c.level == format::kNoLevel ? -1 : int(c.level)},
+                        {"error_bound", c.errorBound}});
+    return list;
 }
 
 double diagonalOf(const format::Header& h) {

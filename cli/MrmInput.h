@@ -1,8 +1,10 @@
-// Reading an .mrm file for the CLI: format errors become Error(Parse) (exit 2).
+// Reading and describing .mrm files for the CLI: format errors become Error(Parse) (exit 2).
 #pragma once
 
 #include "format/MrmFile.h"
 #include "format/Status.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
@@ -13,6 +15,9 @@ namespace mrmesh::cli {
 format::MrmFile readMrmFile(const std::string& path, std::uint64_t byteLimit = ~0ull);
 
 double diagonalOf(const format::Header& h);
+
+// The checkpoint table as `info --json` and `encode --stats` print it.
+nlohmann::json checkpointsJson(const std::vector<format::Checkpoint>& checkpoints);
 
 // A Status as a user reads it: what went wrong in words, then the reader's details.
 std::string describeStatus(const format::Status& s);

@@ -2,6 +2,7 @@
 #include "cli/Command.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
+#include "cli/SamplingOption.h"
 #include "cli/Tolerance.h"
 #include "codec/encode/remesh/Remesher.h"
 #include "convert/MeshIO.h"
@@ -71,13 +72,6 @@ void writeDebugStages(const std::string& dir, const RemeshResult& r) {
     for (std::size_t t = 0; t < r.remesh.mesh.triangles.size(); ++t)
         remeshColors.push_back(paletteColor(std::uint32_t(t >> shift)));
     out("1f_remesh.ply", withPolylines(r.remesh.mesh, remeshColors, {}));
-}
-
-SamplingStrategy parseSampling(const std::string& s) {
-    if (s == "hybrid") return SamplingStrategy::Hybrid;
-    if (s == "param" || s == "parametric") return SamplingStrategy::Parametric;
-    if (s == "geom" || s == "geometric") return SamplingStrategy::Geometric;
-    throw Error(ErrorKind::Usage, "--sampling: '" + s + "' is not hybrid, param or geom");
 }
 
 int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {

@@ -1,6 +1,7 @@
 // The `mrmesh` program as a user meets it: exit codes, messages, JSON.
 #include "support/RunCli.h"
 #include "support/SharedMeshes.h"
+#include "support/TestFiles.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -15,9 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-    fs::path d = fs::temp_directory_path() / ("mrmesh_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
+    return scratchDir("cli");
 }
 
 std::string sample(const std::string& name) {

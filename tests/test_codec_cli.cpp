@@ -2,6 +2,7 @@
 // independent `mrmesh compare` on the original input, every decode mode, prefixes, corruption.
 #include "support/RunCli.h"
 #include "support/SharedMeshes.h"
+#include "support/TestFiles.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -19,18 +20,11 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-    fs::path d = fs::temp_directory_path() / ("mrmesh_codec_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
+    return scratchDir("codec");
 }
 
 std::string sample(const char* name) {
     return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
-
-nlohmann::json readJson(const fs::path& p) {
-    std::ifstream f(p);
-    return nlohmann::json::parse(f);
 }
 
 std::vector<char> readBytes(const fs::path& p) {
@@ -57,7 +51,7 @@ Encoded encode(const std::string& input, const std::string& eps1, const std::str
                           stats.string(), "--quiet"});
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
-    e.stats = readJson(stats);
+    e.stats = readJsonFile(stats);
     CliResult i = runCli({"info", e.mrm.string(), "--json"});
     REQUIRE(i.exitCode == 0);
     e.info = nlohmann::json::parse(i.out);

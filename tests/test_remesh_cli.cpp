@@ -1,6 +1,7 @@
 // `mrmesh remesh` end to end, checked with the independent `mrmesh compare` and `check`.
 #include "support/RunCli.h"
 #include "support/SharedMeshes.h"
+#include "support/TestFiles.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -15,14 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-    fs::path d = fs::temp_directory_path() / ("mrmesh_remesh_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-}
-
-nlohmann::json readJson(const fs::path& p) {
-    std::ifstream f(p);
-    return nlohmann::json::parse(f);
+    return scratchDir("remesh");
 }
 
 // Remeshes `input`, then checks every promise of the remesh against independent measurements.
@@ -33,7 +27,7 @@ void checkRemesh(const std::string& input, const std::string& eps1, const std::s
                           stats.string(), "--quiet"});
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
-    nlohmann::json s = readJson(stats);
+    nlohmann::json s = readJsonFile(stats);
     for (const char* key : {"tiles", "base_faces", "level", "eps1_requested", "eps1_achieved", "diagonal",
                             "seconds", "peak_memory_bytes"})
         CHECK(s.contains(key));
@@ -151,7 +145,7 @@ TEST_CASE("remeshTinyInputsAreTheirOwnBaseComplexAndExact") {
                               "0.5%", "--stats", stats.string(), "--quiet"});
         INFO(r.err);
         REQUIRE(r.exitCode == 0);
-        nlohmann::json s = readJson(stats);
+        nlohmann::json s = readJsonFile(stats);
         // The input itself, or a tiling as coarse, is the base complex: exact at level 0.
         CHECK(s["level"] == 0);
         CHECK(s["base_faces"].get<long long>() <= s["input_faces"].get<long long>());
@@ -191,8 +185,7 @@ TEST_CASE("remeshBunnyWithItsFiveHolesAtThePapersTolerance" * doctest::test_suit
     if (path.empty()) return;
     checkRemesh(path, "0.5%", "hybrid");
     fs::path stats = tempDir() / "stats.json"; // written by the hybrid run above
-    nlohmann::json s = readJson(stats);
+    nlohmann::json s = readJsonFile(stats);
     CHECK(s["base_faces"].get<int>() <= 200);
     CHECK(s["level"].get<int>() <= 5);
 }
-

@@ -4,6 +4,7 @@
 #include "support/RunCli.h"
 #include "support/Shapes.h"
 #include "support/SharedMeshes.h"
+#include "support/TestFiles.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -19,9 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-    fs::path d = fs::temp_directory_path() / ("mrmesh_hostile_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
+    return scratchDir("hostile");
 }
 
 std::string writeObj(const std::string& name, const TriangleMesh& mesh) {

@@ -3,6 +3,8 @@
 #include "codec/decode/Synthesis.h"
 #include "codec/encode/compress/WaveletAnalysis.h"
 #include "codec/encode/compress/WaveletSupport.h"
+#include "codec/encode/remesh/Remesher.h"
+#include "support/ReadForTests.h"
 #include "support/Shapes.h"
 #include "support/SubdividedParametrization.h"
 
@@ -173,4 +175,26 @@ TEST_CASE("waveletSupportEqualsTheSynthesisOfAUnitCoefficient") {
                     CHECK(repeated == 0);
                 }
         }
+}
+
+TEST_CASE("analysisThenSynthesisReconstructsRealRemeshesToRoundOff") {
+    for (const char* name : {"spot.obj", "cat_head.obj"}) {
+        CAPTURE(name);
+        const TriangleMesh mesh = test::readCleanMesh(std::string(MRMESH_SOURCE_DIR) + "/data/" + name);
+        RemeshOptions options;
+        options.epsilon1 = 0.01 * surfaceBoundingBox(mesh).diagonal();
+        const RemeshResult r = remeshMesh(mesh, options);
+        const decode::SubdivisionHierarchy& h = r.remesh.connectivity.hierarchy;
+        REQUIRE(h.finestLevel() == r.remesh.level());
+        std::vector<Vec3d> p;
+        for (const Vec3& v : r.remesh.mesh.positions) p.push_back({v.x, v.y, v.z});
+        for (format::Wavelet wavelet : {format::Wavelet::Lazy, format::Wavelet::Lifted}) {
+            const WaveletDecomposition d = analyzeWavelets(h, wavelet, p);
+            const std::vector<Vec3d> back = synthesizeWavelets(h, wavelet, d, h.finestLevel());
+            double worst = 0;
+            for (std::size_t v = 0; v < p.size(); ++v)
+                for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(back[v][k] - p[v][k]));
+            CHECK(worst < 1e-12 * options.epsilon1 * 100);
+        }
+    }
 }

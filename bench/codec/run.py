@@ -14,6 +14,11 @@ Writes RESULTS.md and results.json beside this file.
 """
 import argparse, json, os, platform, subprocess, sys, tempfile, time
 
+# The paper's Table 1 (cat, eps1 = 1%): (coefficients, triangles) per eps2 and strategy.
+TABLE1_PAPER = {"0.5%": {"geom": (2679, 5422), "hybrid": (1768, 3562), "param": (2224, 4502)},
+                "1%": {"geom": (1100, 2180), "hybrid": (795, 1591), "param": (1044, 2079)},
+                "2%": {"geom": (416, 809), "hybrid": (385, 758), "param": (455, 881)},
+                "5%": {"geom": (112, 223), "hybrid": (130, 245), "param": (143, 302)}}
 PAPER = {"0.07%": (18636, 37598), "0.7%": (2268, 4639), "1.5%": (952, 1921)}
 HONESTY = [("bunny.ply", "0.5%"), ("holes3.off", "0.5%"), ("cat_head.obj", "1%"), ("fertility.off", "0.5%"),
            ("horse.ply", "0.5%"), ("spot.obj", "0.5%")]
@@ -25,10 +30,11 @@ def run(cmd):
     return p, time.perf_counter() - t
 
 
-def encode(mrmesh, mesh, eps1, eps2, wavelet, tmp):
+def encode(mrmesh, mesh, eps1, eps2, wavelet, tmp, sampling="hybrid"):
     out = os.path.join(tmp, "m.mrm")
     stats = os.path.join(tmp, "stats.json")
-    p, wall = run([mrmesh, "encode", mesh, out, "--eps1", eps1, "--eps2", eps2, "--wavelet", wavelet, "--stats", stats, "--quiet"])
+    p, wall = run([mrmesh, "encode", mesh, out, "--eps1", eps1, "--eps2", eps2, "--wavelet", wavelet, "--sampling", sampling,
+                   "--stats", stats, "--quiet"])
     if p.returncode != 0:
         return None, {"error": p.stderr.strip()}
     s = json.load(open(stats))
@@ -59,7 +65,7 @@ def main():
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--samples", type=int, default=200000)
     args = ap.parse_args()
-    res = {"machine": f"{platform.machine()} {os.cpu_count()} cores, {platform.platform()}", "table3": [], "honesty": [], "speed": []}
+    res = {"machine": f"{platform.machine()} {os.cpu_count()} cores, {platform.platform()}", "table1": [], "table3": [], "honesty": [], "speed": []}
     bunny = os.path.join(args.meshes, "bunny.ply")
     with tempfile.TemporaryDirectory() as tmp:
         for wavelet in ["lifted", "lazy"]:
@@ -74,6 +80,15 @@ def main():
                         r = json.loads(p.stdout)
                         r["eps2_setting"] = eps2
                         res["speed"].append(r)
+        cat = os.path.join(args.meshes, "cat_head.obj")
+        if not os.path.exists(cat):
+            cat = os.path.join("data", "cat_head.obj")
+        for eps2 in TABLE1_PAPER:
+            for sampling in ["geom", "hybrid", "param"]:
+                _, s = encode(args.mrmesh, cat, "1%", eps2, "lifted", tmp, sampling)
+                s.update({"eps2_setting": eps2, "sampling_setting": sampling})
+                res["table1"].append(s)
+                print("table1", eps2, sampling, s.get("coefficients"), s.get("faces"), file=sys.stderr)
         for name, eps1 in HONESTY:
             path = os.path.join(args.meshes, name)
             if not os.path.exists(path):
@@ -104,6 +119,21 @@ def main():
         L.append(f"| {s['wavelet']} | {s['eps2_setting']} | {s['base_faces']} | {s['level']} | {s['remesh_faces']} | {s['coefficients']} ({pc}) | {s['faces']} ({pf}) | "
                  f"{s['faces'] / max(s['coefficients'], 1):.2f} | {s['bytes']} | {8 * s['bytes'] / max(s['coefficients'], 1):.1f} bits | {100 * s['eps_bound'] / s['diagonal']:.3f}% | "
                  f"{s['eps2_achieved'] / s['eps2']:.3f} | {100 * s['quantization_step'] / s['diagonal']:.4f}% | {codec:.2f} | {s['wall_seconds']:.1f} |")
+    L += ["", "## Table 1: sampling strategies on the cat (cat_head.obj, ε1 = 1%, lifted wavelets)", "",
+          "(coefficients) [faces of the adaptive decode]; the paper's numbers after the slash. Our bounds are percentages of the bounding-box diagonal.", "",
+          "| ε2 | geometric | hybrid | parametric | J (geom / hybrid / param) |", "|---|---|---|---|---|"]
+    for eps2 in TABLE1_PAPER:
+        cells, levels = [], []
+        for sampling in ["geom", "hybrid", "param"]:
+            s = next(x for x in res["table1"] if x["eps2_setting"] == eps2 and x["sampling_setting"] == sampling)
+            pc, pf = TABLE1_PAPER[eps2][sampling]
+            if "error" in s:
+                cells.append("failed")
+                levels.append("-")
+            else:
+                cells.append(f"({s['coefficients']}) [{s['faces']}] / ({pc}) [{pf}]")
+                levels.append(str(s["level"]))
+        L.append(f"| {eps2} | " + " | ".join(cells) + f" | {' / '.join(levels)} |")
     L += ["", "## Bound honesty (ε2 = 0.7%, lifted): measured Hausdorff / stored bound at every checkpoint", "",
           "Each checkpoint decoded from its byte prefix and measured against the original input by `mrmesh compare` "
           f"({args.samples} area samples per surface plus all vertices).", "",
