@@ -112,3 +112,34 @@ TEST_CASE("remeshHugeCoordinatesWorkOrFailCleanly") {
     remeshWorksOrFailsCleanly(transformedObj(spot, "spot_tiny.obj", [](double x) { return x * 1e-150; }),
                               "1%");
 }
+
+TEST_CASE("remeshFarFromTheOriginOrAtExtremeScalesGivesARealBaseComplexWithinEpsilonOne") {
+    // A georeferenced scan sits far from the origin; the remesher works in a local frame and
+    // must still build a real base complex (not fall back to K⁰ = M) and meet ε1, as the
+    // independent `compare` measures in world coordinates.
+    const fs::path spot = sourceDir() / "data" / "spot.obj";
+    using Map = double (*)(double);
+    const std::vector<std::pair<std::string, Map>> cases = {
+        {"spot_far2.obj", [](double x) { return x + 1e12; }},
+        {"spot_huge2.obj", [](double x) { return x * 1e150; }},
+        {"spot_tiny2.obj", [](double x) { return x * 1e-150; }}};
+    for (const auto& [name, f] : cases) {
+        CAPTURE(name);
+        const std::string input = transformedObj(spot, name, f);
+        const fs::path out = tempDir() / "framed.ply", stats = tempDir() / "framed.json";
+        CliResult r =
+            runCli({"remesh", input, out.string(), "--eps1", "1%", "--stats", stats.string(), "--quiet"});
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        const nlohmann::json s = readJsonFile(stats);
+        CHECK(s["used_trivial_base"] == false);
+        CHECK(s["base_faces"].get<long long>() < 200);
+        const double achieved = s["eps1_achieved"];
+        CHECK(achieved <= s["eps1_requested"].get<double>());
+        // `compare` squares lengths, which leaves double's range at 1e±150; it measures the far case.
+        if (name != "spot_far2.obj") continue;
+        CliResult c = runCli({"compare", input, out.string(), "--json", "--samples", "50000"});
+        REQUIRE(c.exitCode == 0);
+        CHECK(nlohmann::json::parse(c.out)["hausdorff"].get<double>() <= achieved);
+    }
+}
