@@ -18,5 +18,6 @@ void addRemeshCommand(CLI::App& app, Context& ctx);
 void addEncodeCommand(CLI::App& app, Context& ctx);
 void addDecodeCommand(CLI::App& app, Context& ctx);
 void addInfoCommand(CLI::App& app, Context& ctx);
+void addExportCommand(CLI::App& app, Context& ctx);
 
 } // namespace mrmesh::cli

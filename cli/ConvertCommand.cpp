@@ -6,6 +6,7 @@
 #include "mesh/Error.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 namespace mrmesh::cli {
@@ -19,7 +20,8 @@ struct ConvertOptions {
 
 int runConvert(const ConvertOptions& o, const Context& ctx) {
     if (!canWriteMeshFormat(meshFormatFromPath(o.output)))
-        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj, .ply or .off)");
+        throw Error(ErrorKind::Usage,
+                    o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
     Progress progress(ctx.quiet);
     progress.stage("reading " + o.input);
     ImportedMesh imported = readMeshFile(o.input);
@@ -31,7 +33,8 @@ int runConvert(const ConvertOptions& o, const Context& ctx) {
         if (!report.refusal.empty()) std::fprintf(stderr, "mrmesh: warning: %s\n", report.refusal.c_str());
     }
     progress.stage("writing " + o.output);
-    writeMeshFile(o.output, mesh);
+    // A glTF node is named after the input (what the user converted), not the output file.
+    writeMeshFile(o.output, mesh, std::filesystem::path(o.input).stem().string());
     progress.done();
     if (!ctx.quiet)
         std::fprintf(stderr, "wrote %s: %zu vertices, %zu triangles\n", o.output.c_str(),
@@ -43,11 +46,13 @@ int runConvert(const ConvertOptions& o, const Context& ctx) {
 
 void addConvertCommand(CLI::App& app, Context& ctx) {
     auto o = std::make_shared<ConvertOptions>();
-    CLI::App* cmd =
-        app.add_subcommand("convert", "Convert a mesh between formats (by extension).\n"
-                                      "Reads .obj .ply .off .stl .gltf .glb .drc; writes .obj .ply .off.\n"
-                                      "glTF: every triangle primitive of the default scene, node "
-                                      "transforms applied, merged into one mesh (materials dropped).");
+    CLI::App* cmd = app.add_subcommand(
+        "convert", "Convert a mesh between formats (by extension).\n"
+                   "Reads .obj .ply .off .stl .gltf .glb .drc; writes .obj .ply .off .drc .glb .gltf.\n"
+                   "glTF: every triangle primitive of the default scene, node "
+                   "transforms applied, merged into one mesh (materials dropped).\n"
+                   "Writes .drc with exact float positions, glTF with one node "
+                   "named after the input and computed normals.");
     cmd->add_option("input", o->input, "Input mesh file")->required();
     cmd->add_option("output", o->output, "Output mesh file")->required();
     cmd->add_flag("--clean", o->clean, "Run the cleaning pass (weld, drop degenerate faces, repair) first");

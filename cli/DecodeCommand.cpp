@@ -1,11 +1,15 @@
 // mrmesh decode IN.mrm OUT: any level of detail, by level, tolerance, triangle or byte budget.
 #include "cli/Command.h"
+#include "cli/GltfLevel.h"
 #include "cli/MrmInput.h"
 #include "cli/Tolerance.h"
 #include "codec/decode/Decoder.h"
+#include "convert/DracoEncode.h"
+#include "convert/GltfWriter.h"
 #include "convert/MeshIO.h"
 #include "mesh/Error.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -20,11 +24,20 @@ struct DecodeCommandOptions {
     std::optional<std::string> tolerance;
     std::optional<std::uint64_t> faces, bytes;
     bool uniform = false;
+    bool draco = false;
+    double dracoFraction = 0.1;
 };
 
 int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
-    if (!canWriteMeshFormat(meshFormatFromPath(o.output)))
-        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj, .ply or .off)");
+    const MeshFileFormat outFormat = meshFormatFromPath(o.output);
+    if (!canWriteMeshFormat(outFormat))
+        throw Error(ErrorKind::Usage,
+                    o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
+    const bool gltf = outFormat == MeshFileFormat::Glb || outFormat == MeshFileFormat::Gltf;
+    if (o.draco && !gltf && outFormat != MeshFileFormat::Drc)
+        throw Error(ErrorKind::Usage, "--draco needs a .glb, .gltf or .drc output");
+    if (!(o.dracoFraction > 0) || !std::isfinite(o.dracoFraction))
+        throw Error(ErrorKind::Usage, "--draco-fraction must be a positive number");
     format::MrmFile file = readMrmFile(o.input, o.bytes.value_or(~0ull));
     const double diagonal = diagonalOf(file.header);
     decode::LodRequest request;
@@ -46,21 +59,52 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
             throwMeshError(o.input + ": " + s.message);
         throwParseError(o.input, describeStatus(s));
     }
-    TriangleMesh mesh;
-    std::vector<double> positions(3 * decoder.vertexCount());
-    decoder.writePositions(positions.data());
-    mesh.positions.resize(decoder.vertexCount());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-        mesh.positions[v] = {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
-    mesh.triangles.resize(decoder.triangleCount());
-    decoder.writeIndices(mesh.triangles.empty() ? nullptr : mesh.triangles.front().data());
-    writeMeshFile(o.output, mesh);
-    if (!ctx.quiet)
+    std::size_t faceCount = decoder.triangleCount(), vertexCount = decoder.vertexCount();
+    double bound = decoder.errorBound();
+    DracoQuantization draco;
+    if (gltf) {
+        // glTF gets the decoder's float buffers and normals directly: no detour through the
+        // double mesh model, whose normals would have to be recomputed.
+        DecodedGltfLevel level = gltfLevelFromDecoder(decoder, o.draco, o.dracoFraction);
+        GltfDocument document;
+        document.nodeName = gltfNodeName(file, o.input);
+        document.binary = outFormat == MeshFileFormat::Glb;
+        draco = level.draco;
+        bound = level.gltf.errorBound;
+        document.levels.push_back(std::move(level.gltf));
+        writeFileBytes(o.output, encodeGltf(document));
+    } else {
+        TriangleMesh mesh;
+        std::vector<double> positions(3 * decoder.vertexCount());
+        decoder.writePositions(positions.data());
+        mesh.positions.resize(decoder.vertexCount());
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+            mesh.positions[v] = {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
+        mesh.triangles.resize(decoder.triangleCount());
+        decoder.writeIndices(mesh.triangles.empty() ? nullptr : mesh.triangles.front().data());
+        if (o.draco) {
+            std::vector<float> xyz(positions.begin(), positions.end());
+            draco = chooseDracoBits(positionRange(xyz), o.dracoFraction * decoder.errorBound());
+            bound += draco.error;
+            writeFileBytes(o.output, encodeDrc(mesh, draco.bits));
+        } else {
+            writeMeshFile(o.output, mesh, gltfNodeName(file, o.input));
+        }
+    }
+    if (o.draco && !draco.met)
+        std::fprintf(stderr,
+                     "mrmesh: warning: 30 Draco bits add %.6g, more than %.4g of the error bound %.6g\n",
+                     draco.error, o.dracoFraction, decoder.errorBound());
+    if (!ctx.quiet) {
         std::fprintf(
             stderr,
             "%s: checkpoint %u of %u, %zu faces, %zu vertices; error bound %.6g (%.4g%% of diagonal)\n",
-            o.output.c_str(), decoder.checkpoint(), file.header.segmentCount, mesh.triangles.size(),
-            mesh.positions.size(), decoder.errorBound(), 100.0 * decoder.errorBound() / diagonal);
+            o.output.c_str(), decoder.checkpoint(), file.header.segmentCount, faceCount, vertexCount, bound,
+            100.0 * bound / diagonal);
+        if (o.draco)
+            std::fprintf(stderr, "Draco: %d position bits, quantization adds %.6g (stored bound %.6g)\n",
+                         draco.bits, draco.error, decoder.errorBound());
+    }
     return 0;
 }
 
@@ -71,9 +115,11 @@ void addDecodeCommand(CLI::App& app, Context& ctx) {
     CLI::App* cmd = app.add_subcommand(
         "decode",
         "Decode a level of detail from an .mrm file (the whole file by default) and print its error bound.\n"
-        "The output is adaptive (exactly the decoded surface, refined only where needed) unless --uniform.");
+        "The output is adaptive (exactly the decoded surface, refined only where needed) unless --uniform.\n"
+        "glTF output: one node named after the input, with normals; --draco for Draco compression.");
     cmd->add_option("input", o->input, "Input .mrm file")->required();
-    cmd->add_option("output", o->output, "Output mesh (.obj .ply .off)")->required();
+    cmd->add_option("output", o->output, "Output mesh (.obj .ply .off .drc .glb .gltf; glTF with normals)")
+        ->required();
     CLI::Option* level =
         cmd->add_option("--level", o->level, "Uniform subdivision level j (0 = base complex)");
     CLI::Option* tolerance =
@@ -88,6 +134,12 @@ void addDecodeCommand(CLI::App& app, Context& ctx) {
     faces->excludes(bytes);
     cmd->add_flag("--uniform", o->uniform,
                   "Write the uniform mesh of the deepest level instead of the adaptive one");
+    cmd->add_flag(
+        "--draco", o->draco,
+        "Draco-compress (.glb/.gltf: KHR_draco_mesh_compression; .drc): position bits chosen so "
+        "quantization adds at most --draco-fraction of the bound, which the printed bound includes");
+    cmd->add_option("--draco-fraction", o->dracoFraction,
+                    "Largest quantization error as a fraction of the level's error bound (default 0.1)");
     cmd->callback([o, &ctx] { ctx.exitCode = runDecode(*o, ctx); });
 }
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     cli::addEncodeCommand(app, ctx);
     cli::addDecodeCommand(app, ctx);
     cli::addInfoCommand(app, ctx);
+    cli::addExportCommand(app, ctx);
 
     try {
         app.parse(argc, argv);

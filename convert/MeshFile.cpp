@@ -1,4 +1,6 @@
 // readMeshFile and writeMeshFile: the file side of the readers and writers.
+#include "convert/DracoEncode.h"
+#include "convert/GltfWriter.h"
 #include "convert/MeshIO.h"
 #include "convert/MeshWriters.h"
 #include "mesh/Error.h"
@@ -91,7 +93,7 @@ void writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& by
     if (!ok) throwIoError(path, std::string("write failed: ") + std::strerror(writeErrno));
 }
 
-void writeMeshFile(const std::string& path, const TriangleMesh& mesh) {
+void writeMeshFile(const std::string& path, const TriangleMesh& mesh, const std::string& name) {
     MeshFileFormat format = meshFormatFromPath(path);
     std::vector<std::uint8_t> bytes;
     switch (format) {
@@ -104,8 +106,21 @@ void writeMeshFile(const std::string& path, const TriangleMesh& mesh) {
     case MeshFileFormat::Off:
         bytes = encodeOff(mesh);
         break;
+    case MeshFileFormat::Drc:
+        bytes = encodeDrc(mesh);
+        break;
+    case MeshFileFormat::Glb:
+    case MeshFileFormat::Gltf: {
+        GltfDocument document;
+        document.nodeName = name.empty() ? std::filesystem::path(path).stem().string() : name;
+        document.binary = format == MeshFileFormat::Glb;
+        document.levels.push_back(gltfLevelFromMesh(mesh));
+        bytes = encodeGltf(document);
+        break;
+    }
     default:
-        throw Error(ErrorKind::Usage, path + ": cannot write this format (expected .obj .ply .off)");
+        throw Error(ErrorKind::Usage,
+                    path + ": cannot write this format (expected .obj .ply .off .drc .glb .gltf)");
     }
     writeFileBytes(path, bytes);
 }

@@ -29,7 +29,8 @@ bool canReadMeshFormat(MeshFileFormat format) {
 }
 
 bool canWriteMeshFormat(MeshFileFormat format) {
-    return format == MeshFileFormat::Obj || format == MeshFileFormat::Ply || format == MeshFileFormat::Off;
+    return format == MeshFileFormat::Obj || format == MeshFileFormat::Ply || format == MeshFileFormat::Off ||
+           format == MeshFileFormat::Drc || format == MeshFileFormat::Glb || format == MeshFileFormat::Gltf;
 }
 
 } // namespace mrmesh

@@ -1,6 +1,7 @@
 // Reading and writing plain meshes, chosen by file extension (case-insensitive).
 //   read:  .obj .ply .off .stl .gltf .glb .drc
-//   write: .obj .ply (binary little-endian) .off
+//   write: .obj .ply (binary little-endian) .off .drc (exact float positions) .glb .gltf
+//          (convert/GltfWriter.h: one node, normals computed, buffer embedded in .gltf)
 // Errors: Error(Io) when the file cannot be read or written, Error(Parse) with the file
 // name and a line or byte offset when it is malformed, truncated or hostile.
 #pragma once
@@ -25,7 +26,8 @@ bool canWriteMeshFormat(MeshFileFormat format);
 inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(4) << 30;
 
 ImportedMesh readMeshFile(const std::string& path);
-void writeMeshFile(const std::string& path, const TriangleMesh& mesh);
+// `name` names the glTF node and mesh; empty: the output file's stem.
+void writeMeshFile(const std::string& path, const TriangleMesh& mesh, const std::string& name = {});
 // Writes bytes to a file; Error(Io) naming the file on failure.
 void writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
 // The whole file, up to kMaxMeshFileBytes; Error(Io) otherwise.
