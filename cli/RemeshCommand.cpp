@@ -76,7 +76,7 @@ void writeDebugStages(const std::string& dir, const RemeshResult& r) {
 
 int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     if (!canWriteMeshFormat(meshFormatFromPath(o.output)))
-        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj, .ply or .off)");
+        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
     Tolerance eps1 = parseTolerance(o.eps1, "--eps1");
     RemeshOptions options;
     options.resampling.strategy = parseSampling(o.sampling);
