@@ -1,6 +1,7 @@
 // Decoder speed on one thread: full-resolution synthesis (uniform K^J) and the adaptive decode
 // of a whole file, against Draco's decoder on the same output mesh, per output triangle.
-// Usage: decode-speed FILE.mrm [repetitions]; prints one JSON object.
+// Usage: decode-speed FILE.mrm [repetitions] [--no-draco]; prints one JSON object. --no-draco
+// skips the Draco side (its encode dwarfs our decode in a profile).
 #include "codec/decode/Decoder.h"
 #include "format/MrmReader.h"
 
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 using namespace mrmesh;
@@ -83,10 +85,11 @@ double timeDraco(const Output& o, int repetitions) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: decode-speed FILE.mrm [repetitions]\n");
+        std::fprintf(stderr, "usage: decode-speed FILE.mrm [repetitions] [--no-draco]\n");
         return 2;
     }
     const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
+    const bool draco = !(argc > 3 && std::string(argv[3]) == "--no-draco");
     std::ifstream in(argv[1], std::ios::binary);
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     format::MrmFile file;
@@ -104,12 +107,12 @@ int main(int argc, char** argv) {
         const double t = mode == 0 ? timeDecode(file, full, false, repetitions, o)
                                    : timeDecode(file, decode::LodRequest{}, true, repetitions, o);
         const double triangles = double(o.indices.size() / 3);
-        const double draco = timeDraco(o, repetitions);
+        const double dracoTime = draco ? timeDraco(o, repetitions) : -1;
         std::printf("%s{\"name\": \"%s\", \"triangles\": %.0f, \"ms\": %.4f, \"mtri_per_s\": %.2f, "
                     "\"draco_ms\": %.4f, "
                     "\"draco_mtri_per_s\": %.2f}",
                     sep, mode == 0 ? "uniform K^J" : "adaptive, whole file", triangles, 1e3 * t,
-                    triangles / t / 1e6, 1e3 * draco, triangles / draco / 1e6);
+                    triangles / t / 1e6, 1e3 * dracoTime, triangles / dracoTime / 1e6);
         sep = ", ";
     }
     std::printf("]}\n");

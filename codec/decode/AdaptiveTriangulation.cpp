@@ -2,6 +2,10 @@
 // needs the children first); the leaves are then found top-down, visiting only the tree of
 // split faces, and each leaf is triangulated with the vertices its finer neighbours put on
 // its sides. Everything is table lookups in the §9 numbering: no hashing, no geometry.
+//
+// One implementation serves both hierarchies: a `Levels` view gives face corners, face sides,
+// edge endpoints and counts. Neither needs edge-to-face tables: whether the face across a
+// leaf's side is split is read from per-edge flags set by the top-down pass.
 #include "codec/decode/AdaptiveTriangulation.h"
 
 #include <algorithm>
@@ -12,25 +16,53 @@ namespace {
 
 using Flags = std::vector<std::uint8_t>;
 
-struct Builder {
+// The view of SubdivisionHierarchy.
+struct FullLevels {
     const SubdivisionHierarchy& h;
-    int depth;                // nonzero.size(): faces of K^depth are never split
-    std::vector<Flags> split; // split[j][t] for j < depth
+    std::uint32_t faceCount(int j) const { return std::uint32_t(h.levels[j].faces.size()); }
+    std::uint32_t edgeCount(int j) const { return h.levels[j].edgeCount(); }
+    std::uint32_t vertexCount(int j) const { return h.levels[j].vertexCount; }
+    std::uint32_t side(int j, std::uint32_t t, int k) const { return h.levels[j].faceSides[3 * t + k]; }
+    std::uint32_t corner(int j, std::uint32_t t, int k) const { return h.levels[j].faces[t][k]; }
+    Face face(int j, std::uint32_t t) const { return h.levels[j].faces[t]; }
+    const std::array<std::uint32_t, 2>& edge(int j, std::uint32_t e) const { return h.levels[j].edges[e]; }
+};
+
+// The view of LeanHierarchy.
+struct LeanLevels {
+    const LeanHierarchy& h;
+    std::uint32_t faceCount(int j) const { return h.levels[j].faceCount(); }
+    std::uint32_t edgeCount(int j) const { return std::uint32_t(h.levels[j].edges.size()); }
+    std::uint32_t vertexCount(int j) const { return h.vertexCounts[j]; }
+    std::uint32_t side(int j, std::uint32_t t, int k) const { return h.levels[j].faceSides[3 * t + k]; }
+    std::uint32_t corner(int j, std::uint32_t t, int k) const { return h.levels[j].corner(t, k); }
+    // Also for the faces of K^depth, whose level has no tables: children of K^{depth-1}'s.
+    Face face(int j, std::uint32_t t) const {
+        if (j < int(h.levels.size())) return {corner(j, t, 0), corner(j, t, 1), corner(j, t, 2)};
+        Face children[4];
+        childFaces(h.levels[j - 1], t >> 2, children);
+        return children[t & 3u];
+    }
+    const Edge& edge(int j, std::uint32_t e) const { return h.levels[j].edges[e]; }
+};
+
+template <class Levels> struct Builder {
+    const Levels& h;
+    int depth;                    // nonzero.size(): faces of K^depth are never split
+    std::vector<Flags> split;     // split[j][t] for j < depth
+    std::vector<Flags> edgeSplit; // edgeSplit[j][e]: a face of K^j with side e is split
     std::vector<std::uint32_t> ring;
     AdaptiveTriangulation out;
 
-    bool isSplit(int level, std::uint32_t face) const { return level < depth && split[level][face]; }
-
     // Vertices strictly inside edge g of K^level, in the direction of the leaf's side (against:
-    // the side runs b → a). `other` selects the face across in edgeSides: the halves 2g, 2g+1
-    // keep the side's agreement with their edges (§9), so the index is the same at every level.
-    void appendHanging(int level, std::uint32_t g, int other, bool against) {
-        const HierarchyLevel& l = h.levels[level];
-        const std::uint32_t side = l.edgeSides[g][other];
-        if (side == kNone || !isSplit(level, side / 3)) return;
-        appendHanging(level + 1, against ? 2 * g + 1 : 2 * g, other, against);
-        ring.push_back(l.newVertex(g));
-        appendHanging(level + 1, against ? 2 * g : 2 * g + 1, other, against);
+    // the side runs b → a). The leaf and all its descendants are unsplit (rule (c)), so edge g
+    // or its halves are subdivided exactly when the face across is split: edgeSplit says so.
+    // The halves 2g, 2g+1 keep the side's agreement with their edges (§9).
+    void appendHanging(int level, std::uint32_t g, bool against) {
+        if (level >= depth || !edgeSplit[level][g]) return;
+        appendHanging(level + 1, against ? 2 * g + 1 : 2 * g, against);
+        ring.push_back(h.vertexCount(level) + g);
+        appendHanging(level + 1, against ? 2 * g : 2 * g + 1, against);
     }
 
     void emit(std::size_t start, std::size_t n, std::size_t a, std::size_t b, std::size_t c) {
@@ -49,15 +81,20 @@ struct Builder {
     // triangle at X moves both chains off X, and neither chain steps onto Y before the last
     // triangle; choosing s with a hanging vertex (when any side has one) makes the backward
     // chain leave X for a point other than Y.
-    void triangulateLeaf(const HierarchyLevel& l, std::uint32_t t, int level) {
+    void triangulateLeaf(std::uint32_t t, int level) {
+        const Face corners = h.face(level, t);
+        if (level >= depth) { // K^depth: nothing finer, so no hanging vertices
+            ++out.leaves;
+            out.triangles.push_back(corners);
+            return;
+        }
         ring.clear();
         std::size_t cornerAt[3], count[3];
         for (int k = 0; k < 3; ++k) {
             cornerAt[k] = ring.size();
-            ring.push_back(l.faces[t][k]);
-            const std::uint32_t s = l.faceSides[3 * t + k];
-            const bool against = (s & 1u) != 0;
-            appendHanging(level, s >> 1, against ? 0 : 1, against);
+            ring.push_back(corners[k]);
+            const std::uint32_t s = h.side(level, t, k);
+            appendHanging(level, s >> 1, (s & 1u) != 0);
             count[k] = ring.size() - cornerAt[k] - 1;
         }
         ++out.leaves;
@@ -86,73 +123,92 @@ struct Builder {
         }
         emit(start, n, i, i + 1, k);
     }
+
+    void computeSplitFlags(bool lifted, const std::vector<Flags>& nonzero) {
+        auto carries = [&](int j, std::uint32_t e) { return e < nonzero[j].size() && nonzero[j][e] != 0; };
+        // D(v) of §11, only needed for rule (b). Levels fit a signed byte (J ≤ 15).
+        std::vector<std::int8_t> highest;
+        if (lifted && depth > 0) {
+            highest.assign(h.vertexCount(depth), -1);
+            for (int j = 0; j < depth; ++j)
+                for (std::uint32_t e = 0; e < nonzero[j].size() && e < h.edgeCount(j); ++e)
+                    if (nonzero[j][e])
+                        for (std::uint32_t v : h.edge(j, e)) highest[v] = std::int8_t(j);
+        }
+        split.resize(depth);
+        for (int j = depth - 1; j >= 0; --j) {
+            const std::uint32_t F = h.faceCount(j), V = h.vertexCount(j);
+            Flags& flags = split[j];
+            flags.resize(F);
+            const std::uint8_t* children = j + 1 < depth ? split[j + 1].data() : nullptr;
+            for (std::uint32_t t = 0; t < F; ++t) {
+                bool s = false;
+                for (int k = 0; k < 3 && !s; ++k) s = carries(j, h.side(j, t, k) >> 1); // (a)
+                if (lifted)                                                             // (b)
+                    for (int k = 0; k < 3 && !s; ++k)
+                        s = highest[h.corner(j, t, k)] > j || highest[V + (h.side(j, t, k) >> 1)] > j;
+                if (children && !s) { // (c)
+                    const std::uint8_t* c = children + 4 * std::size_t(t);
+                    s = (c[0] | c[1] | c[2] | c[3]) != 0;
+                }
+                flags[t] = s;
+            }
+        }
+    }
+
+    void run(bool lifted, const std::vector<Flags>& nonzero) {
+        computeSplitFlags(lifted, nonzero);
+        // Top-down through the split faces only: sparse coefficients visit few faces here.
+        // First every level's faces with a split parent (increasing, as children 4t + c of an
+        // increasing list are), marking the sides of the split ones; then the leaves, level
+        // by level in that order, once every finer edge flag is known.
+        std::vector<std::vector<std::uint32_t>> visited(1);
+        visited[0].resize(h.faceCount(0));
+        for (std::uint32_t t = 0; t < visited[0].size(); ++t) visited[0][t] = t;
+        edgeSplit.resize(depth);
+        for (int j = 0; j < depth; ++j) {
+            edgeSplit[j].assign(h.edgeCount(j), 0);
+            std::vector<std::uint32_t> next;
+            for (std::uint32_t t : visited[j])
+                if (split[j][t]) {
+                    for (int k = 0; k < 3; ++k) edgeSplit[j][h.side(j, t, k) >> 1] = 1;
+                    for (std::uint32_t c = 0; c < 4; ++c) next.push_back(4 * t + c);
+                }
+            if (next.empty()) break;
+            visited.push_back(std::move(next));
+        }
+        for (int j = 0; j < int(visited.size()); ++j)
+            for (std::uint32_t t : visited[j])
+                if (j >= depth || !split[j][t]) triangulateLeaf(t, j);
+
+        // Every vertex of the triangulation is a leaf corner; hanging vertices are corners of
+        // finer leaves, so the triangles name them all.
+        std::vector<std::uint8_t> used(h.vertexCount(depth), 0);
+        for (const Face& f : out.triangles)
+            for (std::uint32_t v : f) used[v] = 1;
+        for (std::uint32_t v = 0; v < used.size(); ++v)
+            if (used[v]) out.vertices.push_back(v);
+    }
 };
+
+template <class Levels>
+AdaptiveTriangulation triangulate(const Levels& levels, format::Wavelet wavelet,
+                                  const std::vector<Flags>& nonzero) {
+    Builder<Levels> b{levels, int(nonzero.size()), {}, {}, {}, {}};
+    b.run(wavelet == format::Wavelet::Lifted, nonzero);
+    return std::move(b.out);
+}
 
 } // namespace
 
 AdaptiveTriangulation buildAdaptiveTriangulation(const SubdivisionHierarchy& h, format::Wavelet wavelet,
                                                  const std::vector<std::vector<std::uint8_t>>& nonzero) {
-    Builder b{h, int(nonzero.size()), {}, {}, {}};
-    const int depth = b.depth;
-    auto carries = [&](int j, std::uint32_t e) { return e < nonzero[j].size() && nonzero[j][e] != 0; };
+    return triangulate(FullLevels{h}, wavelet, nonzero);
+}
 
-    // D(v) of §11, only needed for rule (b). Levels fit a signed byte (J ≤ 15).
-    std::vector<std::int8_t> highest;
-    const bool lifted = wavelet == format::Wavelet::Lifted;
-    if (lifted && depth > 0) {
-        highest.assign(h.levels[depth].vertexCount, -1);
-        for (int j = 0; j < depth; ++j) {
-            const HierarchyLevel& l = h.levels[j];
-            for (std::uint32_t e = 0; e < l.edgeCount(); ++e)
-                if (carries(j, e))
-                    for (std::uint32_t v : l.edges[e]) highest[v] = std::int8_t(j);
-        }
-    }
-
-    b.split.resize(depth);
-    for (int j = depth - 1; j >= 0; --j) {
-        const HierarchyLevel& l = h.levels[j];
-        const std::uint32_t F = std::uint32_t(l.faces.size());
-        Flags& split = b.split[j];
-        split.assign(F, 0);
-        const Flags* children = j + 1 < depth ? &b.split[j + 1] : nullptr;
-        for (std::uint32_t t = 0; t < F; ++t) {
-            bool s = false;
-            for (int k = 0; k < 3 && !s; ++k) s = carries(j, l.faceSides[3 * t + k] >> 1); // (a)
-            if (lifted)                                                                    // (b)
-                for (int k = 0; k < 3 && !s; ++k)
-                    s = highest[l.faces[t][k]] > j || highest[l.newVertex(l.faceSides[3 * t + k] >> 1)] > j;
-            if (children && !s) { // (c)
-                const std::uint8_t* c = children->data() + 4 * std::size_t(t);
-                s = (c[0] | c[1] | c[2] | c[3]) != 0;
-            }
-            split[t] = s;
-        }
-    }
-
-    // Top-down through the split faces only: sparse coefficients visit few faces here.
-    std::vector<std::uint32_t> frontier(h.levels[0].faces.size()), next;
-    for (std::uint32_t t = 0; t < frontier.size(); ++t) frontier[t] = t;
-    for (int j = 0; !frontier.empty(); ++j) {
-        next.clear();
-        const HierarchyLevel& l = h.levels[j];
-        for (std::uint32_t t : frontier) {
-            if (b.isSplit(j, t))
-                for (std::uint32_t c = 0; c < 4; ++c) next.push_back(4 * t + c);
-            else
-                b.triangulateLeaf(l, t, j);
-        }
-        frontier.swap(next);
-    }
-
-    // Every vertex of the triangulation is a leaf corner; hanging vertices are corners of
-    // finer leaves, so the triangles name them all.
-    std::vector<std::uint8_t> used(h.levels[depth].vertexCount, 0);
-    for (const Face& f : b.out.triangles)
-        for (std::uint32_t v : f) used[v] = 1;
-    for (std::uint32_t v = 0; v < used.size(); ++v)
-        if (used[v]) b.out.vertices.push_back(v);
-    return std::move(b.out);
+AdaptiveTriangulation buildAdaptiveTriangulation(const LeanHierarchy& h, format::Wavelet wavelet,
+                                                 const std::vector<std::vector<std::uint8_t>>& nonzero) {
+    return triangulate(LeanLevels{h}, wavelet, nonzero);
 }
 
 } // namespace mrmesh::decode

@@ -22,4 +22,9 @@ struct AdaptiveTriangulation {
 AdaptiveTriangulation buildAdaptiveTriangulation(const SubdivisionHierarchy& h, format::Wavelet wavelet,
                                                  const std::vector<std::vector<std::uint8_t>>& nonzero);
 
+// The same triangulation (same triangles, same order) on the lean hierarchy, which must hold
+// levels 0..depth-1 with depth = nonzero.size() and the vertex counts to depth.
+AdaptiveTriangulation buildAdaptiveTriangulation(const LeanHierarchy& h, format::Wavelet wavelet,
+                                                 const std::vector<std::vector<std::uint8_t>>& nonzero);
+
 } // namespace mrmesh::decode

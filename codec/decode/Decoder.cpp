@@ -40,13 +40,75 @@ bool isZero(const format::QuantizedVec& q) {
 }
 
 struct Result {
-    std::vector<Vec3d> positions;
-    std::vector<Face> triangles;
-    std::vector<std::array<float, 3>> normals;
+    Buffer<Vec3d> positions;
+    Buffer<Face> triangles; // empty when `parent` has the faces
+    LeanLevel parent;       // a uniform K^J with J > 0: its faces are parent's children
+    Buffer<Vec3d> normalSums;
     std::uint32_t checkpoint = 0;
     double errorBound = 0;
     int level = 0;
 };
+
+// The unnormalized cross product is twice the face area times the unit normal, so the sum
+// over a vertex's faces is the area-weighted normal. Accumulated in double: near-flat fans of
+// a dense mesh cancel to small sums that float would lose. Every vertex sums its faces in
+// output order, starting from +0.
+inline void addFaceNormal(const Vec3d* p, const Face& t, Vec3d* n) {
+    const Vec3d &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
+    const Vec3d u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const Vec3d x{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (std::uint32_t i : t)
+        for (int k = 0; k < 3; ++k) n[i][k] += x[k];
+}
+
+// Computed in prepare(), so that the write functions cannot fail. K^J's faces are made from
+// K^{J-1}'s tables, in output order, as writeIndices() makes them.
+void computeNormalSums(Result& r) {
+    r.normalSums.assign(r.positions.size(), Vec3d{0, 0, 0});
+    Vec3d* n = r.normalSums.data();
+    const Vec3d* p = r.positions.data();
+    if (r.triangles.empty() && r.parent.faceCount() > 0) {
+        Face children[4];
+        for (std::uint32_t t = 0; t < r.parent.faceCount(); ++t) {
+            childFaces(r.parent, t, children);
+            for (const Face& c : children) addFaceNormal(p, c, n);
+        }
+    } else
+        for (const Face& t : r.triangles) addFaceNormal(p, t, n);
+}
+
+// The coefficients of level j in segments `segments`, sorted by edge (each segment's edges
+// increase; several segments interleave). An edge in two segments is Invalid, reported for
+// the first repeat in segment order, as a dense scan would.
+Status gatherCoefficients(const format::MrmFile& f, int j, const std::vector<std::uint32_t>& segments,
+                          std::vector<SparseCoefficient>& w) {
+    w.clear();
+    const double step = f.header.levelStep[j];
+    for (std::uint32_t si : segments) {
+        const format::Segment& s = f.segments[si];
+        for (std::size_t i = 0; i < s.edges.size(); ++i) {
+            SparseCoefficient c{s.edges[i], {}};
+            for (int a = 0; a < 3; ++a) c.w[a] = step * double(s.values[i][a]);
+            w.push_back(c);
+        }
+    }
+    if (segments.size() < 2) return Status::success();
+    // Stable: of two equal edges the later one in segment order follows.
+    std::vector<std::uint32_t> order(w.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return w[a].edge < w[b].edge; });
+    std::uint32_t firstRepeat = kNone;
+    for (std::size_t i = 1; i < order.size(); ++i)
+        if (w[order[i]].edge == w[order[i - 1]].edge) firstRepeat = std::min(firstRepeat, order[i]);
+    if (firstRepeat != kNone)
+        return fail(StatusCode::Invalid, "edge " + num(w[firstRepeat].edge) + " of level " +
+                                             std::to_string(j) + " appears in two segments");
+    std::vector<SparseCoefficient> sorted(w.size());
+    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = w[order[i]];
+    w.swap(sorted);
+    return Status::success();
+}
 
 // The parts of the file this decoder reads, checked so that the rest can index freely. The
 // reader already enforces all of §13; this only guards against structs built by hand.
@@ -188,12 +250,12 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
                         num(r << (2 * depth)) + " faces, above the limit of " + num(options.maxFaces));
 
     std::vector<Face> baseFaces(f.base.faces.begin(), f.base.faces.end());
-    SubdivisionHierarchy h;
-    if (Status s = buildSubdivisionHierarchy(baseFaces, std::uint32_t(f.base.positions.size()), depth,
-                                             options.maxFaces, h, uniform);
+    LeanHierarchy h;
+    if (Status s =
+            buildLeanHierarchy(baseFaces, std::uint32_t(f.base.positions.size()), depth, options.maxFaces, h);
         !s.ok())
         return s;
-    const std::vector<std::uint64_t> edgeCounts = format::edgeCountsPerLevel(h.levels[0].edgeCount(), r, J);
+    const std::vector<std::uint64_t> edgeCounts = format::edgeCountsPerLevel(h.edgeCounts[0], r, J);
     std::vector<std::vector<std::uint32_t>> segmentsOfLevel(depth);
     for (std::uint32_t c = 0; c < k; ++c) {
         const format::Segment& s = f.segments[c];
@@ -204,48 +266,44 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         if (s.level < depth) segmentsOfLevel[s.level].push_back(c);
     }
 
-    std::vector<Vec3d> c(f.base.positions.size());
+    Buffer<Vec3d> c;
+    c.reserve(h.vertexCounts[depth]); // exact: synthesis never reallocates
+    c.resize(f.base.positions.size());
     for (std::size_t i = 0; i < c.size(); ++i)
         for (int a = 0; a < 3; ++a) c[i][a] = hd.origin[a] + hd.baseStep * double(f.base.positions[i][a]);
 
     std::vector<std::vector<std::uint8_t>> nonzero(uniform ? 0 : depth);
-    std::vector<Vec3d> w;
-    std::vector<std::uint8_t> seen;
+    std::vector<SparseCoefficient> w;
+    LiftingWeightCache weights(hd.wavelet);
     for (int j = 0; j < depth; ++j) {
-        const std::uint32_t E = h.levels[j].edgeCount();
-        w.assign(E, Vec3d{0, 0, 0});
-        seen.assign(E, 0);
-        for (std::uint32_t si : segmentsOfLevel[j]) {
-            const format::Segment& s = f.segments[si];
-            for (std::size_t i = 0; i < s.edges.size(); ++i) {
-                const std::uint32_t e = s.edges[i];
-                if (seen[e])
-                    return fail(StatusCode::Invalid, "edge " + num(e) + " of level " + std::to_string(j) +
-                                                         " appears in two segments");
-                seen[e] = 1;
-                for (int a = 0; a < 3; ++a) w[e][a] = hd.levelStep[j] * double(s.values[i][a]);
-            }
-        }
-        synthesizeLevel(h, j, hd.wavelet, w, c);
+        if (Status s = gatherCoefficients(f, j, segmentsOfLevel[j], w); !s.ok()) return s;
+        synthesizeLeanLevel(h, j, hd.wavelet, w, weights, c);
         if (!uniform) {
             // Flags from q, as §7 says; a positive finite step times q ≠ 0 is never 0 anyway.
-            nonzero[j].assign(E, 0);
+            nonzero[j].assign(h.edgeCounts[j], 0);
             for (std::uint32_t si : segmentsOfLevel[j]) {
                 const format::Segment& s = f.segments[si];
                 for (std::size_t i = 0; i < s.edges.size(); ++i)
                     nonzero[j][s.edges[i]] = !isZero(s.values[i]);
             }
         }
+        if (j + 1 < depth) {
+            refineLeanLevel(h);
+            // A uniform decode never looks back: keep only the levels synthesis still needs.
+            if (uniform) h.levels[j] = {};
+        }
     }
     w = {};
-    seen = {};
 
     out.checkpoint = k;
     out.errorBound = f.checkpoints[k].errorBound;
     out.level = depth;
     if (uniform) {
         out.positions = std::move(c);
-        out.triangles = std::move(h.levels[depth].faces);
+        if (depth == 0)
+            out.triangles.assign(baseFaces.begin(), baseFaces.end());
+        else
+            out.parent = std::move(h.levels[depth - 1]);
         return Status::success();
     }
     AdaptiveTriangulation at = buildAdaptiveTriangulation(h, hd.wavelet, nonzero);
@@ -261,32 +319,10 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         compact[at.vertices[i]] = i;
         out.positions[i] = c[at.vertices[i]];
     }
-    out.triangles = std::move(at.triangles);
-    for (Face& t : out.triangles)
-        for (std::uint32_t& v : t) v = compact[v];
+    out.triangles.resize(at.triangles.size());
+    for (std::size_t t = 0; t < at.triangles.size(); ++t)
+        for (int i = 0; i < 3; ++i) out.triangles[t][i] = compact[at.triangles[t][i]];
     return Status::success();
-}
-
-// Computed in prepare() so that the write functions cannot fail. The unnormalized cross
-// product is twice the face area times the unit normal, so the sum over a vertex's faces is
-// the area-weighted normal. Accumulated in double: near-flat fans of a dense mesh cancel to
-// small sums that float would lose.
-void computeNormals(Result& r) {
-    std::vector<Vec3d> n(r.positions.size(), Vec3d{0, 0, 0});
-    for (const Face& t : r.triangles) {
-        const Vec3d &a = r.positions[t[0]], &b = r.positions[t[1]], &c = r.positions[t[2]];
-        const Vec3d u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const Vec3d x{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-        for (std::uint32_t i : t)
-            for (int k = 0; k < 3; ++k) n[i][k] += x[k];
-    }
-    r.normals.resize(n.size());
-    for (std::size_t i = 0; i < n.size(); ++i) {
-        const Vec3d& s = n[i];
-        const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-        for (int k = 0; k < 3; ++k)
-            r.normals[i][k] = length > 0 && std::isfinite(length) ? float(s[k] / length) : 0.0f;
-    }
 }
 
 } // namespace
@@ -295,7 +331,9 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
                                    const DecodeOptions& options) {
     positions_ = {};
     triangles_ = {};
-    normals_ = {};
+    parent_ = {};
+    triangleCount_ = 0;
+    normalSums_ = {};
     checkpoint_ = 0;
     errorBound_ = 0;
     level_ = 0;
@@ -303,7 +341,7 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     Status status;
     try {
         status = decode(file, request, options, result);
-        if (status.ok()) computeNormals(result);
+        if (status.ok()) computeNormalSums(result);
     } catch (const std::bad_alloc&) {
         return fail(StatusCode::LimitExceeded, "out of memory while decoding");
     } catch (const std::length_error&) {
@@ -311,8 +349,11 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     }
     if (!status.ok()) return status;
     positions_ = std::move(result.positions);
+    triangleCount_ =
+        result.triangles.empty() ? 4 * std::uint64_t(result.parent.faceCount()) : result.triangles.size();
     triangles_ = std::move(result.triangles);
-    normals_ = std::move(result.normals);
+    parent_ = std::move(result.parent);
+    normalSums_ = std::move(result.normalSums);
     checkpoint_ = result.checkpoint;
     errorBound_ = result.errorBound;
     level_ = result.level;
@@ -323,7 +364,7 @@ std::uint64_t LodDecoder::vertexCount() const {
     return positions_.size();
 }
 std::uint64_t LodDecoder::triangleCount() const {
-    return triangles_.size();
+    return triangleCount_;
 }
 
 void LodDecoder::writePositions(double* out) const {
@@ -337,13 +378,25 @@ void LodDecoder::writePositions(float* out) const {
 }
 
 void LodDecoder::writeIndices(std::uint32_t* out) const {
+    if (triangles_.empty()) {
+        Face children[4];
+        for (std::uint32_t t = 0; t < parent_.faceCount(); ++t) {
+            childFaces(parent_, t, children);
+            for (const Face& c : children)
+                for (std::uint32_t v : c) *out++ = v;
+        }
+        return;
+    }
     for (const Face& t : triangles_)
         for (std::uint32_t v : t) *out++ = v;
 }
 
 void LodDecoder::writeNormals(float* out) const {
-    for (const std::array<float, 3>& n : normals_)
-        for (float x : n) *out++ = x;
+    for (const Vec3d& s : normalSums_) {
+        const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+        for (int k = 0; k < 3; ++k)
+            *out++ = length > 0 && std::isfinite(length) ? float(s[k] / length) : 0.0f;
+    }
 }
 
 } // namespace mrmesh::decode

@@ -60,9 +60,15 @@ class LodDecoder {
     void writeNormals(float* out) const;
 
   private:
-    std::vector<Vec3d> positions_;              // output vertices
-    std::vector<Face> triangles_;               // output indices
-    std::vector<std::array<float, 3>> normals_; // computed in prepare(): writing cannot fail
+    Buffer<Vec3d> positions_; // output vertices
+    // Output indices. A uniform K^J (J > 0) keeps K^{J-1}'s tables instead, half the memory,
+    // and writeIndices() makes the children straight into the caller's buffer.
+    Buffer<Face> triangles_;
+    LeanLevel parent_;
+    std::uint64_t triangleCount_ = 0;
+    // Area-weighted normal sums, computed in prepare() so that writing cannot fail; writing
+    // normalizes them (the same operations as normalizing first, one array fewer).
+    Buffer<Vec3d> normalSums_;
     std::uint32_t checkpoint_ = 0;
     double errorBound_ = 0;
     int level_ = 0;

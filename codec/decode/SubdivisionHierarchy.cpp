@@ -6,20 +6,30 @@
 
 namespace mrmesh::decode {
 
-format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
-                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out,
-                                         bool finestFacesOnly) {
-    out = {};
+namespace {
+
+// The limits both hierarchies check before allocating anything.
+format::Status checkLevels(std::size_t baseFaceCount, int levels, std::uint64_t maxFaces) {
     if (levels < 0 || levels > 15)
         return format::Status::failure(format::StatusCode::LimitExceeded,
                                        "subdivision level " + std::to_string(levels) + " is outside 0..15");
     // Face and edge ids, shifted left once for the direction bit, must fit 32 bits.
     maxFaces = std::min<std::uint64_t>(maxFaces, 1ull << 30);
-    if (std::uint64_t(baseFaces.size()) << (2 * levels) > maxFaces)
+    if (std::uint64_t(baseFaceCount) << (2 * levels) > maxFaces)
         return format::Status::failure(format::StatusCode::LimitExceeded,
                                        "level " + std::to_string(levels) + " has " +
-                                           std::to_string(std::uint64_t(baseFaces.size()) << (2 * levels)) +
+                                           std::to_string(std::uint64_t(baseFaceCount) << (2 * levels)) +
                                            " faces, above the limit of " + std::to_string(maxFaces));
+    return format::Status::success();
+}
+
+} // namespace
+
+format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
+                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out,
+                                         bool finestFacesOnly) {
+    out = {};
+    if (format::Status s = checkLevels(baseFaces.size(), levels, maxFaces); !s.ok()) return s;
     format::EdgeTable edges;
     if (format::Status s = format::buildBaseEdges(baseFaces, baseVertexCount, edges); !s.ok()) return s;
     HierarchyLevel base;
@@ -94,6 +104,68 @@ void addHierarchyLevel(SubdivisionHierarchy& h, bool facesOnly) {
     h.fan.resize(f.vertexCount);
     for (std::uint32_t e = 0; e < E; ++e) h.fan[c.vertexCount + e] = c.sidesOfEdge(e) == 2 ? 6 : 3;
     h.levels.push_back(std::move(f));
+}
+
+format::Status buildLeanHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
+                                  int levels, std::uint64_t maxFaces, LeanHierarchy& out) {
+    out = {};
+    if (format::Status s = checkLevels(baseFaces.size(), levels, maxFaces); !s.ok()) return s;
+    format::EdgeTable edges;
+    if (format::Status s = format::buildBaseEdges(baseFaces, baseVertexCount, edges); !s.ok()) return s;
+    LeanLevel base;
+    base.edges.assign(edges.endpoints.begin(), edges.endpoints.end());
+    base.faceSides.assign(edges.faceSides.begin(), edges.faceSides.end());
+    base.vertexCount = baseVertexCount;
+    out.baseBoundary.resize(edges.sides.size());
+    for (std::size_t e = 0; e < edges.sides.size(); ++e) out.baseBoundary[e] = edges.sides[e][1] == kNone;
+    out.baseFan.assign(baseVertexCount, 0);
+    for (const Face& f : baseFaces)
+        for (std::uint32_t v : f) ++out.baseFan[v];
+    // V_{j+1} = V_j + E_j and E_{j+1} = 2E_j + 3F_j; the checked face limit keeps them in 32 bits.
+    std::uint64_t V = baseVertexCount, E = edges.endpoints.size(), F = baseFaces.size();
+    for (int j = 0; j <= levels; ++j) {
+        out.vertexCounts.push_back(std::uint32_t(V));
+        if (E >> 32) break;
+        out.edgeCounts.push_back(std::uint32_t(E));
+        V += E;
+        E = 2 * E + 3 * F;
+        F *= 4;
+    }
+    out.levels.push_back(std::move(base));
+    return format::Status::success();
+}
+
+void refineLeanLevel(LeanHierarchy& h) {
+    h.levels.emplace_back();
+    const LeanLevel& c = h.levels[h.levels.size() - 2];
+    LeanLevel& f = h.levels.back();
+    const std::uint32_t V = c.vertexCount, E = std::uint32_t(c.edges.size()), F = c.faceCount();
+    f.vertexCount = V + E;
+    f.edges.resize(2 * std::size_t(E) + 3 * std::size_t(F));
+    for (std::uint32_t e = 0; e < E; ++e) {
+        f.edges[2 * e] = {c.edges[e][0], V + e};
+        f.edges[2 * e + 1] = {V + e, c.edges[e][1]};
+    }
+    f.faceSides.resize(12 * std::size_t(F));
+    Edge* inner = f.edges.data() + 2 * std::size_t(E);
+    std::uint32_t* sides = f.faceSides.data();
+    // The same child side table as addHierarchyLevel (spec §9).
+    for (std::uint32_t t = 0; t < F; ++t, inner += 3, sides += 12) {
+        std::uint32_t n[3], near[3], far[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t s = c.faceSides[3 * t + k], e = s >> 1, against = s & 1u;
+            n[k] = V + e;
+            near[k] = ((2 * e + against) << 1) | against;
+            far[k] = ((2 * e + 1 - against) << 1) | against;
+        }
+        inner[0] = {n[0], n[1]};
+        inner[1] = {n[1], n[2]};
+        inner[2] = {n[2], n[0]};
+        const std::uint32_t in0 = (2 * E + 3 * t) << 1, in1 = in0 + 2, in2 = in0 + 4;
+        const std::uint32_t childSides[12] = {near[0],  in2 | 1u, far[2],  far[0], near[1], in0 | 1u,
+                                              in1 | 1u, far[1],   near[2], in0,    in1,     in2};
+        for (int i = 0; i < 12; ++i) sides[i] = childSides[i];
+    }
 }
 
 } // namespace mrmesh::decode

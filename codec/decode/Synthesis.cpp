@@ -70,4 +70,44 @@ double waveletMaxNorm(const LiftingWeights& alpha) {
     return std::max({std::abs(1.0 - 0.5 * (alpha.a + alpha.b)), std::abs(alpha.a), std::abs(alpha.b)});
 }
 
+void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wavelet,
+                         const std::vector<SparseCoefficient>& w, LiftingWeightCache& weights,
+                         Buffer<Vec3d>& c) {
+    const LeanLevel& l = h.levels[level];
+    const std::uint32_t E = std::uint32_t(l.edges.size()), V = l.vertexCount;
+    c.resize(std::size_t(V) + E);
+    // Update, in increasing edge order as §10 says; zero coefficients do nothing.
+    if (wavelet != format::Wavelet::Lazy)
+        for (const SparseCoefficient& s : w) {
+            const Vec3d& we = s.w;
+            if (we[0] == 0 && we[1] == 0 && we[2] == 0) continue;
+            const Edge& ab = l.edges[s.edge];
+            const LiftingWeights alpha =
+                weights.get(h.fan(ab[0]), h.fan(ab[1]), h.boundary(level, s.edge) ? 1 : 2);
+            Vec3d& a = c[ab[0]];
+            for (int k = 0; k < 3; ++k) a[k] = a[k] - alpha.a * we[k];
+            Vec3d& b = c[ab[1]];
+            for (int k = 0; k < 3; ++k) b[k] = b[k] - alpha.b * we[k];
+        }
+    // Predict. Each m_e reads only level-j positions, final after the update, so the edges
+    // may run in any order; runs between coefficients add an explicit +0.0, which is what
+    // `+ w_e` does there (it turns a −0 midpoint into +0), so the bits are those of §10.
+    Vec3d* out = c.data() + V;
+    const Vec3d* p = c.data();
+    std::uint32_t e = 0;
+    auto predictUpTo = [&](std::uint32_t end) {
+        for (; e < end; ++e) {
+            const Vec3d &a = p[l.edges[e][0]], &b = p[l.edges[e][1]];
+            for (int k = 0; k < 3; ++k) out[e][k] = 0.5 * (a[k] + b[k]) + 0.0;
+        }
+    };
+    for (const SparseCoefficient& s : w) {
+        predictUpTo(s.edge);
+        const Vec3d &a = p[l.edges[e][0]], &b = p[l.edges[e][1]];
+        for (int k = 0; k < 3; ++k) out[e][k] = 0.5 * (a[k] + b[k]) + s.w[k];
+        ++e;
+    }
+    predictUpTo(E);
+}
+
 } // namespace mrmesh::decode

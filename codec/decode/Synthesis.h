@@ -37,4 +37,41 @@ void analyzeLevel(const SubdivisionHierarchy& h, int level, format::Wavelet wave
 // linear in between.
 double waveletMaxNorm(const LiftingWeights& alpha);
 
+// ---- Internal to the decoder --------------------------------------------------------------
+
+struct SparseCoefficient {
+    std::uint32_t edge;
+    Vec3d w;
+};
+
+// liftingWeights() memoized for small fans: new vertices have fan 3 or 6 and base fans are
+// small, so a whole decode needs a handful of divisions instead of one per coefficient. The
+// values are those of liftingWeights() itself, so nothing changes bitwise.
+class LiftingWeightCache {
+  public:
+    explicit LiftingWeightCache(format::Wavelet wavelet) : wavelet_(wavelet) {}
+    LiftingWeights get(std::uint32_t fanA, std::uint32_t fanB, std::uint32_t sides) {
+        if (fanA >= kFans || fanB >= kFans) return liftingWeights(wavelet_, fanA, fanB, sides);
+        Entry& e = table_[sides - 1][fanA][fanB];
+        if (!e.known) e = {liftingWeights(wavelet_, fanA, fanB, sides), true};
+        return e.alpha;
+    }
+
+  private:
+    static constexpr std::uint32_t kFans = 16;
+    struct Entry {
+        LiftingWeights alpha;
+        bool known = false;
+    };
+    format::Wavelet wavelet_;
+    Entry table_[2][kFans][kFans] = {};
+};
+
+// synthesizeLevel() on the lean hierarchy, in the same operation order: w holds the level's
+// coefficients sorted by edge, each edge at most once; the others are 0. c must have room
+// (capacity) for V_{level+1} positions; it is resized to that.
+void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wavelet,
+                         const std::vector<SparseCoefficient>& w, LiftingWeightCache& weights,
+                         Buffer<Vec3d>& c);
+
 } // namespace mrmesh::decode
