@@ -1,5 +1,6 @@
 // mrmesh encode IN OUT.mrm: clean, remesh (Eck et al. §3-7), analyse and compress (App. A).
 #include "cli/Command.h"
+#include "cli/EncoderInput.h"
 #include "cli/MrmInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
@@ -7,13 +8,10 @@
 #include "cli/Tolerance.h"
 #include "codec/encode/EncodeMesh.h"
 #include "convert/MeshIO.h"
-#include "mesh/Clean.h"
 #include "mesh/Error.h"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,19 +45,9 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     options.remesh.resampling.strategy = parseSampling(o.sampling);
 
     Progress progress(ctx.quiet);
-    progress.stage("reading " + o.input);
-    ImportedMesh imported = readMeshFile(o.input);
-    progress.stage("cleaning");
-    const auto cleanStart = std::chrono::steady_clock::now();
-    CleanReport report;
-    TriangleMesh mesh = cleanMesh(imported.mesh, CleanOptions{}, report);
-    if (!report.refusal.empty()) throwMeshError(o.input + ": " + report.refusal);
-    const double cleanSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - cleanStart).count();
-    const double diagonal = surfaceBoundingBox(mesh).diagonal();
-    if (!std::isfinite(diagonal))
-        throwMeshError(o.input +
-                       ": the bounding-box diagonal overflows double precision (coordinates near 1e308)");
+    EncoderInput input = readEncoderInput(o.input, progress);
+    const TriangleMesh& mesh = input.mesh;
+    const double diagonal = input.diagonal, cleanSeconds = input.cleanSeconds;
     options.remesh.epsilon1 = eps1.absolute(diagonal);
     options.compression.epsilon2 = eps2.absolute(diagonal);
     if (!(options.remesh.epsilon1 > 0)) throw Error(ErrorKind::Usage, "--eps1 must be positive");

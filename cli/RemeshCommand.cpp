@@ -1,5 +1,6 @@
 // mrmesh remesh IN OUT: Eck et al. §3-7, a subdivision-connectivity remesh within ε1.
 #include "cli/Command.h"
+#include "cli/EncoderInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
 #include "cli/SamplingOption.h"
@@ -7,12 +8,10 @@
 #include "codec/encode/remesh/Remesher.h"
 #include "convert/MeshIO.h"
 #include "convert/MeshWriters.h"
-#include "mesh/Clean.h"
 #include "mesh/Error.h"
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -76,7 +75,8 @@ void writeDebugStages(const std::string& dir, const RemeshResult& r) {
 
 int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     if (!canWriteMeshFormat(meshFormatFromPath(o.output)))
-        throw Error(ErrorKind::Usage, o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
+        throw Error(ErrorKind::Usage,
+                    o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
     Tolerance eps1 = parseTolerance(o.eps1, "--eps1");
     RemeshOptions options;
     options.resampling.strategy = parseSampling(o.sampling);
@@ -85,16 +85,9 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     options.maxLevel = o.maxLevel;
 
     Progress progress(ctx.quiet);
-    progress.stage("reading " + o.input);
-    ImportedMesh imported = readMeshFile(o.input);
-    progress.stage("cleaning");
-    CleanReport report;
-    TriangleMesh mesh = cleanMesh(imported.mesh, CleanOptions{}, report);
-    if (!report.refusal.empty()) throwMeshError(o.input + ": " + report.refusal);
-    const double diagonal = surfaceBoundingBox(mesh).diagonal();
-    if (!std::isfinite(diagonal))
-        throwMeshError(o.input +
-                       ": the bounding-box diagonal overflows double precision (coordinates near 1e308)");
+    EncoderInput input = readEncoderInput(o.input, progress);
+    const TriangleMesh& mesh = input.mesh;
+    const double diagonal = input.diagonal;
     options.epsilon1 = eps1.absolute(diagonal);
     if (!(options.epsilon1 > 0)) throw Error(ErrorKind::Usage, "--eps1 must be positive");
 

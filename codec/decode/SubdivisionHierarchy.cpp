@@ -26,8 +26,7 @@ format::Status checkLevels(std::size_t baseFaceCount, int levels, std::uint64_t 
 } // namespace
 
 format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
-                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out,
-                                         bool finestFacesOnly) {
+                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out) {
     out = {};
     if (format::Status s = checkLevels(baseFaces.size(), levels, maxFaces); !s.ok()) return s;
     format::EdgeTable edges;
@@ -43,63 +42,50 @@ format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std
     for (const Face& f : baseFaces)
         for (std::uint32_t v : f) ++out.fan[v];
     out.levels.push_back(std::move(base));
-    for (int j = 0; j < levels; ++j) addHierarchyLevel(out, finestFacesOnly && j == levels - 1);
+    for (int j = 0; j < levels; ++j) addHierarchyLevel(out);
     return format::Status::success();
 }
 
-void addHierarchyLevel(SubdivisionHierarchy& h, bool facesOnly) {
+void addHierarchyLevel(SubdivisionHierarchy& h) {
     const HierarchyLevel& c = h.levels.back();
     HierarchyLevel f;
     const std::uint32_t E = c.edgeCount(), F = std::uint32_t(c.faces.size());
     f.vertexCount = c.vertexCount + E;
 
     f.faces.resize(4 * std::size_t(F));
-    if (facesOnly) {
-        for (std::uint32_t t = 0; t < F; ++t) {
-            const Face& p = c.faces[t];
-            const std::uint32_t n0 = c.vertexCount + (c.faceSides[3 * t] >> 1),
-                                n1 = c.vertexCount + (c.faceSides[3 * t + 1] >> 1),
-                                n2 = c.vertexCount + (c.faceSides[3 * t + 2] >> 1);
-            f.faces[4 * t + 0] = {p[0], n0, n2};
-            f.faces[4 * t + 1] = {n0, p[1], n1};
-            f.faces[4 * t + 2] = {n2, n1, p[2]};
-            f.faces[4 * t + 3] = {n0, n1, n2};
-        }
-    } else {
-        f.edges.resize(2 * std::size_t(E) + 3 * std::size_t(F));
-        for (std::uint32_t e = 0; e < E; ++e) {
-            const std::uint32_t m = c.vertexCount + e;
-            f.edges[2 * e] = {c.edges[e][0], m};
-            f.edges[2 * e + 1] = {m, c.edges[e][1]};
-        }
-        f.faceSides.resize(12 * std::size_t(F));
-        for (std::uint32_t t = 0; t < F; ++t) {
-            const Face& p = c.faces[t];
-            std::uint32_t n[3], near[3], far[3];
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t s = c.faceSides[3 * t + k], e = s >> 1, against = s & 1u;
-                n[k] = c.vertexCount + e;
-                // The halves of a side keep its direction relative to their edges.
-                near[k] = ((against ? 2 * e + 1 : 2 * e) << 1) | against;
-                far[k] = ((against ? 2 * e : 2 * e + 1) << 1) | against;
-            }
-            const std::uint32_t inner = 2 * E + 3 * t;
-            f.edges[inner + 0] = {n[0], n[1]};
-            f.edges[inner + 1] = {n[1], n[2]};
-            f.edges[inner + 2] = {n[2], n[0]};
-            const std::uint32_t in0 = (inner + 0) << 1, in1 = (inner + 1) << 1, in2 = (inner + 2) << 1;
-            f.faces[4 * t + 0] = {p[0], n[0], n[2]};
-            f.faces[4 * t + 1] = {n[0], p[1], n[1]};
-            f.faces[4 * t + 2] = {n[2], n[1], p[2]};
-            f.faces[4 * t + 3] = {n[0], n[1], n[2]};
-            const std::uint32_t childSides[12] = {near[0],  in2 | 1u, far[2],  far[0], near[1], in0 | 1u,
-                                                  in1 | 1u, far[1],   near[2], in0,    in1,     in2};
-            for (int i = 0; i < 12; ++i) f.faceSides[12 * std::size_t(t) + i] = childSides[i];
-        }
-        f.edgeSides.assign(f.edges.size(), {kNone, kNone});
-        for (std::uint32_t s = 0; s < f.faceSides.size(); ++s)
-            f.edgeSides[f.faceSides[s] >> 1][f.faceSides[s] & 1u] = s;
+    f.edges.resize(2 * std::size_t(E) + 3 * std::size_t(F));
+    for (std::uint32_t e = 0; e < E; ++e) {
+        const std::uint32_t m = c.vertexCount + e;
+        f.edges[2 * e] = {c.edges[e][0], m};
+        f.edges[2 * e + 1] = {m, c.edges[e][1]};
     }
+    f.faceSides.resize(12 * std::size_t(F));
+    for (std::uint32_t t = 0; t < F; ++t) {
+        const Face& p = c.faces[t];
+        std::uint32_t n[3], near[3], far[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t s = c.faceSides[3 * t + k], e = s >> 1, against = s & 1u;
+            n[k] = c.vertexCount + e;
+            // The halves of a side keep its direction relative to their edges.
+            near[k] = ((against ? 2 * e + 1 : 2 * e) << 1) | against;
+            far[k] = ((against ? 2 * e : 2 * e + 1) << 1) | against;
+        }
+        const std::uint32_t inner = 2 * E + 3 * t;
+        f.edges[inner + 0] = {n[0], n[1]};
+        f.edges[inner + 1] = {n[1], n[2]};
+        f.edges[inner + 2] = {n[2], n[0]};
+        const std::uint32_t in0 = (inner + 0) << 1, in1 = (inner + 1) << 1, in2 = (inner + 2) << 1;
+        f.faces[4 * t + 0] = {p[0], n[0], n[2]};
+        f.faces[4 * t + 1] = {n[0], p[1], n[1]};
+        f.faces[4 * t + 2] = {n[2], n[1], p[2]};
+        f.faces[4 * t + 3] = {n[0], n[1], n[2]};
+        const std::uint32_t childSides[12] = {near[0],  in2 | 1u, far[2],  far[0], near[1], in0 | 1u,
+                                              in1 | 1u, far[1],   near[2], in0,    in1,     in2};
+        for (int i = 0; i < 12; ++i) f.faceSides[12 * std::size_t(t) + i] = childSides[i];
+    }
+    f.edgeSides.assign(f.edges.size(), {kNone, kNone});
+    for (std::uint32_t s = 0; s < f.faceSides.size(); ++s)
+        f.edgeSides[f.faceSides[s] >> 1][f.faceSides[s] & 1u] = s;
 
     h.fan.resize(f.vertexCount);
     for (std::uint32_t e = 0; e < E; ++e) h.fan[c.vertexCount + e] = c.sidesOfEdge(e) == 2 ? 6 : 3;

@@ -46,15 +46,11 @@ struct SubdivisionHierarchy {
 
 // Validates K⁰ (spec §5) and builds levels 0..levels. Fails with LimitExceeded when the
 // finest level would have more than maxFaces faces (checked before allocating).
-// `finestFacesOnly`: the finest level gets its faces (and vertex count) but no edge tables;
-// a uniform decode needs nothing more there, and those tables are most of the memory.
 format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
-                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out,
-                                         bool finestFacesOnly = false);
+                                         int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out);
 
-// Appends level J+1 to a built hierarchy whose finest level has its edge tables (the caller
-// checks the face budget).
-void addHierarchyLevel(SubdivisionHierarchy& h, bool facesOnly = false);
+// Appends level J+1 (the caller checks the face budget).
+void addHierarchyLevel(SubdivisionHierarchy& h);
 
 // Face t of level j lies in face t >> 2(j - i) of level i ≤ j.
 inline std::uint32_t ancestorFace(std::uint32_t t, int level, int ancestorLevel) {

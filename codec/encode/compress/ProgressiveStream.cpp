@@ -83,13 +83,17 @@ format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
 
     const double margin = binary32Margin(description.boxMin, description.boxMax);
     std::vector<KeptCoefficient> prefix;
-    std::vector<std::vector<std::uint8_t>> nonzero(J);
-    for (int j = 0; j < J; ++j) nonzero[j].assign(h.levels[j].edgeCount(), 0);
+    std::vector<std::vector<std::uint8_t>> nonzero; // levels up to the deepest with a coefficient
     for (std::size_t k = 0; k <= file.segments.size(); ++k) {
         format::Checkpoint cp;
         if (k > 0) {
+            // Segments go coarse to fine and hold no zero coefficients, so the levels in use
+            // are those up to the last non-empty segment's.
             const format::Segment& s = file.segments[k - 1];
             cp.level = s.level;
+            if (!s.edges.empty())
+                while (int(nonzero.size()) <= s.level)
+                    nonzero.emplace_back(h.levels[nonzero.size()].edgeCount(), 0);
             for (std::size_t i = 0; i < s.edges.size(); ++i) {
                 prefix.push_back({s.level, s.edges[i], s.values[i], 0});
                 nonzero[s.level][s.edges[i]] = 1;
@@ -98,12 +102,8 @@ format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
         const double delta =
             maxDistance(positions, decodedPositions(h, options.wavelet, c.step, c.origin, c.baseQ, prefix));
         cp.errorBound = description.epsilon1 + delta + margin;
-        // Only the levels up to the deepest non-zero one matter to the triangulation.
-        int depth = 0;
-        for (int j = 0; j < J; ++j)
-            if (std::find(nonzero[j].begin(), nonzero[j].end(), 1) != nonzero[j].end()) depth = j + 1;
-        std::vector<std::vector<std::uint8_t>> used(nonzero.begin(), nonzero.begin() + depth);
-        const decode::AdaptiveTriangulation t = decode::buildAdaptiveTriangulation(h, options.wavelet, used);
+        const decode::AdaptiveTriangulation t =
+            decode::buildAdaptiveTriangulation(h, options.wavelet, nonzero);
         cp.faces = t.triangles.size();
         cp.vertices = t.vertices.size();
         file.checkpoints.push_back(cp);
