@@ -4,6 +4,7 @@
 // per-level coefficients through synthesizeLevel(), the §11 triangulation with edge-to-face
 // tables, and normals from materialized faces.
 #include "codec/decode/Decoder.h"
+#include "support/MrmFixtures.h"
 #include "support/Shapes.h"
 
 #include <doctest/doctest.h>
@@ -262,22 +263,8 @@ void checkAgainstReference(const format::MrmFile& f, const LodRequest& request, 
 // (every other coefficient in each), checkpoint counts from the reference triangulation.
 format::MrmFile randomFile(const TriangleMesh& mesh, int J, format::Wavelet wavelet, double p,
                            std::uint32_t seed) {
-    format::MrmFile f;
+    format::MrmFile f = test::fileWithBase(mesh, J, wavelet);
     format::Header& hd = f.header;
-    hd.wavelet = wavelet;
-    hd.levels = J;
-    hd.baseVertexCount = std::uint32_t(mesh.vertexCount());
-    hd.baseFaceCount = std::uint32_t(mesh.faceCount());
-    hd.componentCount = 1;
-    hd.origin = {0.25, -0.5, 0.125};
-    hd.baseStep = 1.0 / 1024;
-    for (int j = 0; j < J; ++j) hd.levelStep.push_back(1.0 / (4096.0 * double(1 << j)));
-    for (const Triangle& t : mesh.triangles) f.base.faces.push_back({t[0], t[1], t[2]});
-    for (const Vec3& x : mesh.positions) {
-        format::QuantizedVec q;
-        for (int a = 0; a < 3; ++a) q[a] = std::int32_t(std::llround((x[a] - hd.origin[a]) / hd.baseStep));
-        f.base.positions.push_back(q);
-    }
     std::vector<Face> faces(f.base.faces.begin(), f.base.faces.end());
     SubdivisionHierarchy h;
     REQUIRE(buildSubdivisionHierarchy(faces, hd.baseVertexCount, J, 1u << 30, h).ok());

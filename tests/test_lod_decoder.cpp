@@ -1,6 +1,7 @@
 // LodDecoder on MrmFile structs built here (not read from bytes): checkpoint choice per mode,
 // output equal to an independent synthesis, buffer sizes, and refusals.
 #include "codec/decode/Decoder.h"
+#include "support/MrmFixtures.h"
 #include "support/Shapes.h"
 #include "support/SubdividedParametrization.h"
 
@@ -82,22 +83,8 @@ std::vector<Vec3d> referencePositions(const format::MrmFile& f, const Subdivisio
 // buildAdaptiveTriangulation, and error bounds that do not decrease monotonically.
 format::MrmFile makeFile(const TriangleMesh& mesh, int J, format::Wavelet wavelet, double p,
                          std::uint32_t seed, int perLevel = 2) {
-    format::MrmFile f;
+    format::MrmFile f = test::fileWithBase(mesh, J, wavelet);
     format::Header& hd = f.header;
-    hd.wavelet = wavelet;
-    hd.levels = J;
-    hd.baseVertexCount = std::uint32_t(mesh.vertexCount());
-    hd.baseFaceCount = std::uint32_t(mesh.faceCount());
-    hd.componentCount = 1;
-    hd.origin = {0.25, -0.5, 0.125};
-    hd.baseStep = 1.0 / 1024;
-    for (int j = 0; j < J; ++j) hd.levelStep.push_back(1.0 / (4096.0 * double(1 << j)));
-    for (const Triangle& t : mesh.triangles) f.base.faces.push_back({t[0], t[1], t[2]});
-    for (const Vec3& x : mesh.positions) {
-        format::QuantizedVec q;
-        for (int a = 0; a < 3; ++a) q[a] = std::int32_t(std::llround((x[a] - hd.origin[a]) / hd.baseStep));
-        f.base.positions.push_back(q);
-    }
     const SubdivisionHierarchy h = hierarchyOf(f, J);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> pick(0, 1);

@@ -8,6 +8,7 @@
 #include <zstd.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace mrmesh::test {
@@ -198,6 +199,26 @@ std::uint64_t getU64(const std::vector<std::uint8_t>& bytes, std::size_t at) {
 
 std::string describe(const ChunkType& t) {
     return std::string(t.begin(), t.end());
+}
+
+format::MrmFile fileWithBase(const TriangleMesh& mesh, int levels, format::Wavelet wavelet) {
+    format::MrmFile f;
+    format::Header& hd = f.header;
+    hd.wavelet = wavelet;
+    hd.levels = levels;
+    hd.baseVertexCount = std::uint32_t(mesh.vertexCount());
+    hd.baseFaceCount = std::uint32_t(mesh.faceCount());
+    hd.componentCount = 1;
+    hd.origin = {0.25, -0.5, 0.125};
+    hd.baseStep = 1.0 / 1024;
+    for (int j = 0; j < levels; ++j) hd.levelStep.push_back(1.0 / (4096.0 * double(1 << j)));
+    for (const Triangle& t : mesh.triangles) f.base.faces.push_back({t[0], t[1], t[2]});
+    for (const Vec3& x : mesh.positions) {
+        format::QuantizedVec q;
+        for (int a = 0; a < 3; ++a) q[a] = std::int32_t(std::llround((x[a] - hd.origin[a]) / hd.baseStep));
+        f.base.positions.push_back(q);
+    }
+    return f;
 }
 
 } // namespace mrmesh::test

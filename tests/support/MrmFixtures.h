@@ -5,6 +5,7 @@
 
 #include "format/ChunkLayout.h"
 #include "format/MrmFile.h"
+#include "mesh/TriangleMesh.h"
 
 #include <cstdint>
 #include <string>
@@ -15,6 +16,10 @@ namespace mrmesh::test {
 // Octahedron K⁰ (m = 6, r = 8, E_0 = 12, E_1 = 48), J = 2, five segments (one of them empty),
 // named "octahedron.obj". Levels 0, 0, 1, 1, 1.
 format::MrmFile octahedronFile();
+
+// A header and base complex over `mesh` (its positions quantized on a 1/1024 lattice) with J
+// levels and no segments or checkpoints yet: the start of the decoder tests' random files.
+format::MrmFile fileWithBase(const TriangleMesh& mesh, int levels, format::Wavelet wavelet);
 
 // The same base with J = 0: no segments, one checkpoint.
 format::MrmFile octahedronBaseOnly();
