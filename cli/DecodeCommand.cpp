@@ -26,6 +26,7 @@ struct DecodeCommandOptions {
     bool uniform = false;
     bool draco = false;
     double dracoFraction = 0.1;
+    std::string uv = "none";
 };
 
 int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
@@ -38,6 +39,8 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
         throw Error(ErrorKind::Usage, "--draco needs a .glb, .gltf or .drc output");
     if (!(o.dracoFraction > 0) || !std::isfinite(o.dracoFraction))
         throw Error(ErrorKind::Usage, "--draco-fraction must be a positive number");
+    const bool uv = o.uv == "param";
+    if (uv && !gltf) throw Error(ErrorKind::Usage, "--uv param needs a .glb or .gltf output");
     format::MrmFile file = readMrmFile(o.input, o.bytes.value_or(~0ull));
     const double diagonal = diagonalOf(file.header);
     decode::LodRequest request;
@@ -53,6 +56,7 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
     }
     decode::DecodeOptions options;
     options.adaptive = !o.uniform;
+    options.charts = uv;
     decode::LodDecoder decoder;
     if (format::Status s = decoder.prepare(file, request, options); !s.ok()) {
         if (s.code == format::StatusCode::BadRequest || s.code == format::StatusCode::LimitExceeded)
@@ -65,7 +69,14 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
     if (gltf) {
         // glTF gets the decoder's float buffers and normals directly: no detour through the
         // double mesh model, whose normals would have to be recomputed.
-        DecodedGltfLevel level = gltfLevelFromDecoder(decoder, o.draco, o.dracoFraction);
+        const UvAtlas atlas = uv ? baseComplexAtlas(file) : UvAtlas{};
+        DecodedGltfLevel level =
+            gltfLevelFromDecoder(decoder, o.draco, o.dracoFraction, uv ? &atlas : nullptr);
+        vertexCount = level.gltf.positions.size() / 3;
+        if (uv && !ctx.quiet)
+            std::fprintf(stderr,
+                         "UV atlas: %zu charts (one per base face), %.0f%% of the square, gutter %.3g\n",
+                         atlas.corners.size(), 100 * atlas.coverage, atlas.gutter);
         GltfDocument document;
         document.nodeName = gltfNodeName(file, o.input);
         document.binary = outFormat == MeshFileFormat::Glb;
@@ -140,6 +151,7 @@ void addDecodeCommand(CLI::App& app, Context& ctx) {
         "quantization adds at most --draco-fraction of the bound, which the printed bound includes");
     cmd->add_option("--draco-fraction", o->dracoFraction,
                     "Largest quantization error as a fraction of the level's error bound (default 0.1)");
+    addUvOption(*cmd, o->uv);
     cmd->callback([o, &ctx] { ctx.exitCode = runDecode(*o, ctx); });
 }
 

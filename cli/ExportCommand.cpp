@@ -25,6 +25,7 @@ struct ExportOptions {
     std::string input, output, lods;
     bool draco = false;
     double dracoFraction = 0.1;
+    std::string uv = "none";
 };
 
 // "--lods N": a plain positive integer of at most kMaxLods is a count; anything else is a
@@ -78,6 +79,10 @@ int runExport(const ExportOptions& o, const Context& ctx) {
     format::MrmFile file = readMrmFile(o.input);
     const double diagonal = diagonalOf(file.header);
     const std::vector<double> tolerances = lodTolerances(o.lods, file, diagonal);
+    const bool uv = o.uv == "param";
+    const UvAtlas atlas = uv ? baseComplexAtlas(file) : UvAtlas{};
+    decode::DecodeOptions options;
+    options.charts = uv;
 
     struct Level {
         double tolerance;
@@ -91,7 +96,7 @@ int runExport(const ExportOptions& o, const Context& ctx) {
         request.mode = decode::LodMode::Tolerance;
         request.tolerance = tolerance;
         decode::LodDecoder decoder;
-        if (format::Status s = decoder.prepare(file, request); !s.ok()) {
+        if (format::Status s = decoder.prepare(file, request, options); !s.ok()) {
             if (s.code == format::StatusCode::BadRequest || s.code == format::StatusCode::LimitExceeded)
                 throwMeshError(o.input + ": " + s.message);
             throwParseError(o.input, describeStatus(s));
@@ -103,8 +108,8 @@ int runExport(const ExportOptions& o, const Context& ctx) {
                              tolerance, decoder.checkpoint());
             continue;
         }
-        levels.push_back(
-            {tolerance, decoder.checkpoint(), gltfLevelFromDecoder(decoder, o.draco, o.dracoFraction)});
+        levels.push_back({tolerance, decoder.checkpoint(),
+                          gltfLevelFromDecoder(decoder, o.draco, o.dracoFraction, uv ? &atlas : nullptr)});
     }
     // Finest first: MSFT_lod's node mesh is the highest detail, its ids go finer to coarser.
     std::sort(levels.begin(), levels.end(),
@@ -137,6 +142,10 @@ int runExport(const ExportOptions& o, const Context& ctx) {
             std::fprintf(stderr, "; Draco %d bits adds %.6g", l.decoded.draco.bits, l.decoded.draco.error);
         std::fprintf(stderr, "\n");
     }
+    if (uv && !ctx.quiet)
+        std::fprintf(
+            stderr, "UV atlas: %zu charts (one per base face, shared by every level), %.0f%% of the square\n",
+            atlas.corners.size(), 100 * atlas.coverage);
     if (!ctx.quiet) std::fprintf(stderr, "wrote %s: %zu levels\n", o.output.c_str(), levels.size());
     return 0;
 }
@@ -165,6 +174,7 @@ void addExportCommand(CLI::App& app, Context& ctx) {
                   "--draco-fraction of its bound (added to the bound written)");
     cmd->add_option("--draco-fraction", o->dracoFraction,
                     "Largest quantization error as a fraction of a level's error bound (default 0.1)");
+    addUvOption(*cmd, o->uv);
     cmd->callback([o, &ctx] { ctx.exitCode = runExport(*o, ctx); });
 }
 

@@ -48,27 +48,32 @@ double positionRange(std::span<const float> xyz) {
 
 namespace {
 
-int addFloatAttribute(draco::Mesh& mesh, draco::GeometryAttribute::Type type, std::span<const float> xyz) {
+int addFloatAttribute(draco::Mesh& mesh, draco::GeometryAttribute::Type type, std::span<const float> values,
+                      int components = 3) {
     draco::GeometryAttribute ga;
-    ga.Init(type, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
-    const std::uint32_t n = std::uint32_t(xyz.size() / 3);
+    ga.Init(type, nullptr, std::int8_t(components), draco::DT_FLOAT32, false, sizeof(float) * components, 0);
+    const std::uint32_t n = std::uint32_t(values.size() / components);
     const int id = mesh.AddAttribute(ga, true, n);
     draco::PointAttribute* attribute = mesh.attribute(id);
     for (std::uint32_t v = 0; v < n; ++v)
-        attribute->SetAttributeValue(draco::AttributeValueIndex(v), &xyz[3 * v]);
+        attribute->SetAttributeValue(draco::AttributeValueIndex(v), &values[components * v]);
     return id;
 }
 
 } // namespace
 
 DracoEncoded encodeDraco(std::span<const float> positions, std::span<const float> normals,
-                         std::span<const std::uint32_t> indices, int positionBits) {
+                         std::span<const std::uint32_t> indices, int positionBits,
+                         std::span<const float> texcoords) {
     draco::Mesh mesh;
     const std::uint32_t n = std::uint32_t(positions.size() / 3);
     mesh.set_num_points(n);
     const int positionIndex = addFloatAttribute(mesh, draco::GeometryAttribute::POSITION, positions);
     int normalIndex = -1;
     if (!normals.empty()) normalIndex = addFloatAttribute(mesh, draco::GeometryAttribute::NORMAL, normals);
+    int texcoordIndex = -1;
+    if (!texcoords.empty())
+        texcoordIndex = addFloatAttribute(mesh, draco::GeometryAttribute::TEX_COORD, texcoords, 2);
     mesh.SetNumFaces(indices.size() / 3);
     for (std::size_t f = 0; f < indices.size() / 3; ++f)
         mesh.SetFace(draco::FaceIndex(std::uint32_t(f)),
@@ -78,6 +83,7 @@ DracoEncoded encodeDraco(std::span<const float> positions, std::span<const float
     draco::Encoder encoder;
     if (positionBits > 0) encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, positionBits);
     encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, kDracoNormalBits);
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, kDracoTexcoordBits);
     // Edgebreaker (speed 5, Draco's default trade-off): the point of Draco is size.
     encoder.SetEncodingMethod(draco::MESH_EDGEBREAKER_ENCODING);
     draco::EncoderBuffer buffer;
@@ -88,6 +94,7 @@ DracoEncoded encodeDraco(std::span<const float> positions, std::span<const float
     out.bytes.assign(buffer.data(), buffer.data() + buffer.size());
     out.positionId = int(mesh.attribute(positionIndex)->unique_id());
     if (normalIndex >= 0) out.normalId = int(mesh.attribute(normalIndex)->unique_id());
+    if (texcoordIndex >= 0) out.texcoordId = int(mesh.attribute(texcoordIndex)->unique_id());
     return out;
 }
 

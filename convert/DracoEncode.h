@@ -30,19 +30,23 @@ DracoQuantization chooseDracoBits(double range, double maxError);
 double positionRange(std::span<const float> xyz);
 
 inline constexpr int kDracoNormalBits = 10; // normals only shade: 10 bits (octahedral) suffice
+// UVs span [0, 1]: 12 bits move one by at most 1/8190, an eighth of a texel of a 1024² atlas.
+inline constexpr int kDracoTexcoordBits = 12;
 
 struct DracoEncoded {
     std::vector<std::uint8_t> bytes;
     int positionId = -1; // Draco unique ids, as KHR_draco_mesh_compression names them
     int normalId = -1;   // -1 without normals
+    int texcoordId = -1; // -1 without texture coordinates
 };
 
-// positions and normals (3 floats per vertex, normals empty or unit), indices 3 per
-// triangle. positionBits 0 stores positions unquantized (exact floats). Edgebreaker
-// connectivity, so the decoded points and faces come in Draco's order, not the input's.
-// Throws Error(Mesh) if Draco refuses the mesh.
+// positions and normals (3 floats per vertex, normals empty or unit), texcoords (2 per
+// vertex or empty), indices 3 per triangle. positionBits 0 stores positions unquantized (exact floats).
+// Edgebreaker connectivity, so the decoded points and faces come in Draco's order, not the input's. Throws
+// Error(Mesh) if Draco refuses the mesh.
 DracoEncoded encodeDraco(std::span<const float> positions, std::span<const float> normals,
-                         std::span<const std::uint32_t> indices, int positionBits);
+                         std::span<const std::uint32_t> indices, int positionBits,
+                         std::span<const float> texcoords = {});
 
 // A .drc file: positions only; positionBits 0 keeps the float positions exact (what
 // `convert` promises: the mesh as read, to float rounding).

@@ -102,6 +102,12 @@ tinygltf::Primitive addPrimitive(ModelBuilder& builder, const GltfLevel& level,
             builder.addView(normals.data(), normals.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
         prim.attributes["NORMAL"] =
             builder.addAccessor(nv, TINYGLTF_COMPONENT_TYPE_FLOAT, vertexCount, TINYGLTF_TYPE_VEC3);
+        if (!level.texcoords.empty()) {
+            const int tv = builder.addView(level.texcoords.data(), level.texcoords.size() * sizeof(float),
+                                           TINYGLTF_TARGET_ARRAY_BUFFER);
+            prim.attributes["TEXCOORD_0"] =
+                builder.addAccessor(tv, TINYGLTF_COMPONENT_TYPE_FLOAT, vertexCount, TINYGLTF_TYPE_VEC2);
+        }
         int iv;
         int componentType;
         if (vertexCount <= kMaxShortVertices) {
@@ -117,7 +123,8 @@ tinygltf::Primitive addPrimitive(ModelBuilder& builder, const GltfLevel& level,
         return prim;
     }
 
-    DracoEncoded encoded = encodeDraco(level.positions, normals, level.indices, level.dracoBits);
+    DracoEncoded encoded =
+        encodeDraco(level.positions, normals, level.indices, level.dracoBits, level.texcoords);
     // The accessors must describe what the Draco decoder will produce: its point count and
     // the min/max of its dequantized positions, so decode what was encoded.
     TriangleMesh decoded = decodeDracoMesh(encoded.bytes, "Draco primitive", encoded.positionId);
@@ -134,6 +141,9 @@ tinygltf::Primitive addPrimitive(ModelBuilder& builder, const GltfLevel& level,
         builder.addAccessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, points, TINYGLTF_TYPE_VEC3, min, max);
     prim.attributes["NORMAL"] =
         builder.addAccessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, points, TINYGLTF_TYPE_VEC3);
+    if (encoded.texcoordId >= 0)
+        prim.attributes["TEXCOORD_0"] =
+            builder.addAccessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, points, TINYGLTF_TYPE_VEC2);
     prim.indices = builder.addAccessor(-1,
                                        points <= kMaxShortVertices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
                                                                    : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
@@ -141,6 +151,7 @@ tinygltf::Primitive addPrimitive(ModelBuilder& builder, const GltfLevel& level,
     Value::Object attributes;
     attributes["POSITION"] = Value(encoded.positionId);
     attributes["NORMAL"] = Value(encoded.normalId);
+    if (encoded.texcoordId >= 0) attributes["TEXCOORD_0"] = Value(encoded.texcoordId);
     Value::Object draco;
     draco["bufferView"] = Value(dracoView);
     draco["attributes"] = Value(attributes);

@@ -4,9 +4,9 @@
 // mesh per level of detail; asset.generator "mrmesh".
 //
 // Each level is one TRIANGLES primitive with POSITION (float, with the min/max the spec
-// requires), NORMAL (float, unit) and indices (UNSIGNED_SHORT when every index fits below
-// the primitive-restart value 65535, else UNSIGNED_INT). With Draco, the primitive carries
-// KHR_draco_mesh_compression (in extensionsUsed and extensionsRequired) and no uncompressed
+// requires), NORMAL (float, unit), TEXCOORD_0 (float) when the level has UVs, and indices (UNSIGNED_SHORT
+// when every index fits below the primitive-restart value 65535, else UNSIGNED_INT). With Draco, the
+// primitive carries KHR_draco_mesh_compression (in extensionsUsed and extensionsRequired) and no uncompressed
 // fallback: its accessors have no bufferView, as the extension allows.
 //
 // Several levels form an MSFT_lod chain: node 0 (in the scene) holds the finest mesh, as
@@ -27,6 +27,7 @@ struct GltfLevel {
     std::vector<float> positions;       // 3 per vertex
     std::vector<float> normals;         // 3 per vertex, unit; empty: computed by encodeGltf
     std::vector<std::uint32_t> indices; // 3 per triangle
+    std::vector<float> texcoords;       // 2 per vertex (TEXCOORD_0), or empty
     int dracoBits = 0;                  // > 0: KHR_draco_mesh_compression, position bits
     // Written to the node's and mesh's extras as "mrmesh": {"error_bound", "faces", and with
     // Draco "draco_bits", "draco_error"} when errorBound >= 0.

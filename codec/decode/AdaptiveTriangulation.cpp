@@ -82,6 +82,11 @@ template <class Levels> struct Builder {
     // triangle; choosing s with a hanging vertex (when any side has one) makes the backward
     // chain leave X for a point other than Y.
     void triangulateLeaf(std::uint32_t t, int level) {
+        triangulateLeafCorners(t, level);
+        out.baseFaces.resize(out.triangles.size(), ancestorFace(t, level, 0));
+    }
+
+    void triangulateLeafCorners(std::uint32_t t, int level) {
         const Face corners = h.face(level, t);
         if (level >= depth) { // K^depth: nothing finer, so no hanging vertices
             ++out.leaves;

@@ -12,9 +12,10 @@
 namespace mrmesh::decode {
 
 struct AdaptiveTriangulation {
-    std::vector<std::uint32_t> vertices; // ids in the hierarchy's numbering, increasing
-    std::vector<Face> triangles;         // corners as hierarchy vertex ids, oriented like K⁰
-    std::uint64_t leaves = 0;            // leaf faces of §11 (triangles = leaves + hanging vertices)
+    std::vector<std::uint32_t> vertices;  // ids in the hierarchy's numbering, increasing
+    std::vector<Face> triangles;          // corners as hierarchy vertex ids, oriented like K⁰
+    std::vector<std::uint32_t> baseFaces; // per triangle: the face of K⁰ it lies in
+    std::uint64_t leaves = 0;             // leaf faces of §11 (triangles = leaves + hanging vertices)
 };
 
 // nonzero[j][e]: whether edge e of K^j carries a non-zero coefficient, for j < nonzero.size();

@@ -3,6 +3,7 @@
 // struct gives Invalid, never a crash. All work happens into a local result that replaces
 // the decoder's state only on success.
 #include "codec/decode/Decoder.h"
+#include "codec/decode/ChartCoordinates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,8 @@ struct Result {
     Buffer<Face> triangles; // empty when `parent` has the faces
     LeanLevel parent;       // a uniform K^J with J > 0: its faces are parent's children
     Buffer<Vec3d> normalSums;
+    Buffer<std::uint32_t> chartFaces;
+    Buffer<std::array<double, 2>> chartBarycentric;
     std::uint32_t checkpoint = 0;
     double errorBound = 0;
     int level = 0;
@@ -107,6 +110,15 @@ Status gatherCoefficients(const format::MrmFile& f, int j, const std::vector<std
     std::vector<SparseCoefficient> sorted(w.size());
     for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = w[order[i]];
     w.swap(sorted);
+    return Status::success();
+}
+
+// The barycentric coordinates of a triangle's corners (hierarchy ids) in its base face.
+Status chartCorners(const Buffer<BasePoint>& points, const Face& corners, const Face& baseFace,
+                    std::array<double, 2>* out) {
+    for (int i = 0; i < 3; ++i)
+        if (!barycentricInFace(points[corners[i]], baseFace, out[i][0], out[i][1]))
+            return fail(StatusCode::Invalid, "an output triangle leaves its base face");
     return Status::success();
 }
 
@@ -290,7 +302,7 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         if (j + 1 < depth) {
             refineLeanLevel(h);
             // A uniform decode never looks back: keep only the levels synthesis still needs.
-            if (uniform) h.levels[j] = {};
+            if (uniform && !options.charts) h.levels[j] = {};
         }
     }
     w = {};
@@ -298,12 +310,35 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
     out.checkpoint = k;
     out.errorBound = f.checkpoints[k].errorBound;
     out.level = depth;
+    Buffer<BasePoint> basePoints;
+    if (options.charts)
+        if (Status s = computeBasePoints(h, depth, basePoints); !s.ok()) return s;
     if (uniform) {
         out.positions = std::move(c);
         if (depth == 0)
             out.triangles.assign(baseFaces.begin(), baseFaces.end());
         else
             out.parent = std::move(h.levels[depth - 1]);
+        if (options.charts) {
+            // Triangle 4t + i of K^depth is child i of face t of K^{depth-1} (writeIndices).
+            const std::uint64_t count = depth == 0 ? r : 4 * std::uint64_t(out.parent.faceCount());
+            out.chartFaces.resize(count);
+            out.chartBarycentric.resize(3 * count);
+            Face children[4];
+            for (std::uint64_t t = 0; t < count; ++t) {
+                const Face* corners = &baseFaces[t];
+                if (depth > 0) {
+                    if (t % 4 == 0) childFaces(out.parent, std::uint32_t(t / 4), children);
+                    corners = &children[t % 4];
+                }
+                const std::uint32_t face = ancestorFace(std::uint32_t(t), depth, 0);
+                if (Status s =
+                        chartCorners(basePoints, *corners, baseFaces[face], &out.chartBarycentric[3 * t]);
+                    !s.ok())
+                    return s;
+                out.chartFaces[t] = face;
+            }
+        }
         return Status::success();
     }
     AdaptiveTriangulation at = buildAdaptiveTriangulation(h, hd.wavelet, nonzero);
@@ -322,6 +357,15 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
     out.triangles.resize(at.triangles.size());
     for (std::size_t t = 0; t < at.triangles.size(); ++t)
         for (int i = 0; i < 3; ++i) out.triangles[t][i] = compact[at.triangles[t][i]];
+    if (options.charts) {
+        out.chartFaces.assign(at.baseFaces.begin(), at.baseFaces.end());
+        out.chartBarycentric.resize(3 * at.triangles.size());
+        for (std::size_t t = 0; t < at.triangles.size(); ++t)
+            if (Status s = chartCorners(basePoints, at.triangles[t], baseFaces[at.baseFaces[t]],
+                                        &out.chartBarycentric[3 * t]);
+                !s.ok())
+                return s;
+    }
     return Status::success();
 }
 
@@ -334,6 +378,9 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     parent_ = {};
     triangleCount_ = 0;
     normalSums_ = {};
+    chartFaces_ = {};
+    chartBarycentric_ = {};
+    charts_ = false;
     checkpoint_ = 0;
     errorBound_ = 0;
     level_ = 0;
@@ -354,6 +401,9 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     triangles_ = std::move(result.triangles);
     parent_ = std::move(result.parent);
     normalSums_ = std::move(result.normalSums);
+    chartFaces_ = std::move(result.chartFaces);
+    chartBarycentric_ = std::move(result.chartBarycentric);
+    charts_ = options.charts;
     checkpoint_ = result.checkpoint;
     errorBound_ = result.errorBound;
     level_ = result.level;
@@ -397,6 +447,16 @@ void LodDecoder::writeNormals(float* out) const {
         for (int k = 0; k < 3; ++k)
             *out++ = length > 0 && std::isfinite(length) ? float(s[k] / length) : 0.0f;
     }
+}
+
+bool LodDecoder::writeCharts(std::uint32_t* baseFaces, double* barycentric) const {
+    if (!charts_) return false;
+    std::copy(chartFaces_.begin(), chartFaces_.end(), baseFaces);
+    for (const std::array<double, 2>& b : chartBarycentric_) {
+        *barycentric++ = b[0];
+        *barycentric++ = b[1];
+    }
+    return true;
 }
 
 } // namespace mrmesh::decode

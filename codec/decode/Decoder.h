@@ -37,6 +37,9 @@ struct DecodeOptions {
     // what synthesis needs even when the adaptive output is far smaller).
     std::uint64_t maxFaces = 1ull << 28;
     bool adaptive = true; // Complete/Tolerance/Faces: §11 triangulation; false: uniform K^depth
+    // Also record where each output triangle lies in K⁰, for writeCharts() (ChartCoordinates.h):
+    // about 56 more bytes per triangle and 40 per hierarchy vertex while preparing.
+    bool charts = false;
 };
 
 class LodDecoder {
@@ -58,6 +61,12 @@ class LodDecoder {
     void writeIndices(std::uint32_t* out) const;
     // Area-weighted vertex normals, unit length (0 for a vertex whose faces have no area).
     void writeNormals(float* out) const;
+    // Only after prepare() with DecodeOptions::charts (else false, nothing written): for each
+    // triangle the base face it lies in (triangleCount() entries), and for each of its corners
+    // the barycentric coordinates (b1, b2) relative to that face's corners 1 and 2 (6 per
+    // triangle), exact dyadic values. Corners keep their order, so the triangle's orientation
+    // in the base face is the base face's.
+    bool writeCharts(std::uint32_t* baseFaces, double* barycentric) const;
 
   private:
     Buffer<Vec3d> positions_; // output vertices
@@ -69,6 +78,9 @@ class LodDecoder {
     // Area-weighted normal sums, computed in prepare() so that writing cannot fail; writing
     // normalizes them (the same operations as normalizing first, one array fewer).
     Buffer<Vec3d> normalSums_;
+    Buffer<std::uint32_t> chartFaces_;               // with DecodeOptions::charts
+    Buffer<std::array<double, 2>> chartBarycentric_; // 3 per triangle
+    bool charts_ = false;
     std::uint32_t checkpoint_ = 0;
     double errorBound_ = 0;
     int level_ = 0;
