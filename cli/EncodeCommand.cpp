@@ -115,7 +115,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
         "encode",
         "Encode a mesh as .mrm: remesh within eps1, then L-infinity wavelet compression within eps2.\n"
         "Every point of any decoded checkpoint is within its stored bound (<= eps1 + eps2) of the input.");
-    cmd->add_option("input", o->input, "Input mesh file")->required();
+    cmd->add_option("input", o->input, kEncoderInputHelp)->required();
     cmd->add_option("output", o->output, "Output .mrm file")->required();
     cmd->add_option("--eps1", o->eps1, "Remeshing tolerance: absolute, or % of the bounding-box diagonal")
         ->default_str("0.5%");

@@ -16,6 +16,11 @@ struct EncoderInput {
 };
 
 // Error(Mesh) when cleaning refuses the mesh or its diagonal overflows double.
+// The input positional's help, shared by remesh and encode.
+inline constexpr const char* kEncoderInputHelp =
+    "Input mesh: .obj .ply .off .stl .gltf .glb .drc. A glTF's triangle primitives of the default scene are "
+    "merged into one mesh with the node transforms applied; materials, UVs and colours are not carried";
+
 EncoderInput readEncoderInput(const std::string& path, Progress& progress);
 
 } // namespace mrmesh::cli

@@ -157,7 +157,7 @@ void addRemeshCommand(CLI::App& app, Context& ctx) {
         "Remesh to subdivision connectivity within eps1 (Eck et al. 1995, sections 3-7).\n"
         "OUT is the remesh M^J (.obj .ply .off); its L-infinity distance to the cleaned input is at\n"
         "most eps1, measured exactly over the overlay of both meshes.");
-    cmd->add_option("input", o->input, "Input mesh file")->required();
+    cmd->add_option("input", o->input, kEncoderInputHelp)->required();
     cmd->add_option("output", o->output, "Remesh output file")->required();
     cmd->add_option("--eps1", o->eps1, "Remeshing tolerance: absolute, or % of the bounding-box diagonal")
         ->default_str("0.5%");
