@@ -1,7 +1,9 @@
 // The .mrm reader: chunk framing and order (§3), each chunk's fields (§4-§8) and the checks of
 // §13 that need no level beyond K⁰. Structure: one pass over the chunks with a stage that
 // says which critical chunk comes next; a chunk that runs past the data ends the pass, and
-// whether that is a prefix (Ok) or Truncated depends on whether CKPT was read.
+// whether that is a prefix (Ok) or Truncated depends on whether CKPT was read. The pass can
+// resume where it stopped when more bytes arrive: readMrm and MrmStreamReader are the same
+// reader, given all bytes at once or as they come.
 #include "format/MrmReader.h"
 
 #include "format/BaseEdges.h"
@@ -66,10 +68,14 @@ enum class Stage { Head, Base, Ckpt, Segm, Mend, Done };
 
 class Reader {
   public:
-    Reader(const std::uint8_t* data, std::size_t size, MrmFile& out, const ReadOptions& options)
-        : data_(data), size_(size), out_(out), options_(options) {}
+    Reader(MrmFile& out, const ReadOptions& options) : out_(out), options_(options) {}
 
-    Status run();
+    // Parses every chunk that bytes [base, base + size) of the stream complete; data holds
+    // those bytes, and base must be position() (nothing before it is needed again).
+    Status advance(const std::uint8_t* data, std::uint64_t base, std::size_t size);
+    // The stream ended where the last advance() ended.
+    Status finish() const;
+    std::uint64_t position() const { return pos_; }
 
   private:
     Status readChunk(bool& stop);
@@ -84,42 +90,55 @@ class Reader {
     Status closeLevelRun();
     std::string at() const { return " (chunk at offset " + std::to_string(pos_) + ")"; }
 
-    const std::uint8_t* data_;
-    std::size_t size_;
+    const std::uint8_t* data_ = nullptr; // byte base_ of the stream
+    std::uint64_t base_ = 0;
+    std::uint64_t size_ = 0; // the end of the bytes received, a stream offset
+    bool preambleRead_ = false;
     MrmFile& out_;
     const ReadOptions& options_;
     std::unique_ptr<ZSTD_DCtx, DCtxDeleter> dctx_;
     std::vector<std::uint8_t> content_;        // decompressed frame, reused across chunks
     std::vector<std::uint64_t> edgesPerLevel_; // E_j
     Stage stage_ = Stage::Head;
-    std::size_t pos_ = 0;
+    std::uint64_t pos_ = 0;
     bool sawName_ = false;
     std::size_t levelRunStart_ = 0; // first segment of the current level: levels come in runs
 };
 
-Status Reader::run() {
-    const std::size_t sigBytes = std::min(size_, kSignature.size());
-    if (!std::equal(data_, data_ + sigBytes, kSignature.begin()))
-        return Status::failure(StatusCode::BadSignature, "not an .mrm stream (signature differs)");
-    if (size_ < kPreambleSize)
-        return Status::failure(StatusCode::Truncated, "data ends inside the signature or version");
-    const std::uint32_t version = loadU32(data_ + 8);
-    if (version == 0 || version > kFormatVersion)
-        return Status::failure(StatusCode::UnsupportedVersion, "format version " + std::to_string(version) +
-                                                                   "; this decoder reads 1 to " +
-                                                                   std::to_string(kFormatVersion));
-    pos_ = kPreambleSize;
+Status Reader::advance(const std::uint8_t* data, std::uint64_t base, std::size_t size) {
+    data_ = data;
+    base_ = base;
+    size_ = base + size;
+    if (!preambleRead_) { // base is 0 until the preamble is read
+        const std::size_t sigBytes = std::size_t(std::min<std::uint64_t>(size_, kSignature.size()));
+        if (!std::equal(data_, data_ + sigBytes, kSignature.begin()))
+            return Status::failure(StatusCode::BadSignature, "not an .mrm stream (signature differs)");
+        if (size_ < kPreambleSize) return Status::success();
+        const std::uint32_t version = loadU32(data_ + 8);
+        if (version == 0 || version > kFormatVersion)
+            return Status::failure(StatusCode::UnsupportedVersion, "format version " + std::to_string(version) +
+                                                                       "; this decoder reads 1 to " +
+                                                                       std::to_string(kFormatVersion));
+        pos_ = kPreambleSize;
+        preambleRead_ = true;
+    }
+    const std::size_t segmentsBefore = out_.segments.size();
     for (bool stop = false; !stop;)
         if (Status s = readChunk(stop); !s.ok()) return s;
+    // The segments of the current level received so far must not repeat an edge either.
+    if (out_.segments.size() != segmentsBefore)
+        if (Status s = closeLevelRun(); !s.ok()) return s;
+    out_.complete = stage_ == Stage::Done;
+    out_.reachedCheckpoint = std::uint32_t(out_.segments.size());
+    return Status::success();
+}
 
-    if (Status s = closeLevelRun(); !s.ok()) return s;
-    if (stage_ == Stage::Done) {
-        out_.complete = true;
-    } else if (stage_ == Stage::Head || stage_ == Stage::Base || stage_ == Stage::Ckpt) {
+Status Reader::finish() const {
+    if (!preambleRead_)
+        return Status::failure(StatusCode::Truncated, "data ends inside the signature or version");
+    if (stage_ == Stage::Head || stage_ == Stage::Base || stage_ == Stage::Ckpt)
         return Status::failure(StatusCode::Truncated, "data ends at offset " + std::to_string(size_) +
                                                           " before the checkpoint table is complete");
-    }
-    out_.reachedCheckpoint = std::uint32_t(out_.segments.size());
     return Status::success();
 }
 
@@ -134,7 +153,7 @@ Status Reader::readChunk(bool& stop) {
         stop = true;
         return Status::success();
     }
-    const std::uint8_t* h = data_ + pos_;
+    const std::uint8_t* h = data_ + (pos_ - base_);
     const ChunkType type = {h[0], h[1], h[2], h[3]};
     const std::uint64_t length = loadU32(h + 4);
     if (length > kMaxChunkPayload)
@@ -180,7 +199,7 @@ Status Reader::readChunk(bool& stop) {
         stage_ = Stage::Done;
     }
     out_.chunks.push_back({typeName(type), pos_, kChunkOverhead + length});
-    pos_ = std::size_t(chunkEnd);
+    pos_ = chunkEnd;
     return s;
 }
 
@@ -487,21 +506,91 @@ std::optional<std::uint32_t> findRepeatedEdge(const std::vector<Segment>& segmen
     return std::nullopt;
 }
 
+namespace {
+
+// The reader's failures as Status: it throws only for memory.
+template <class F> Status guarded(F&& f) {
+    try {
+        return f();
+    } catch (const std::bad_alloc&) {
+        return Status::failure(StatusCode::LimitExceeded, "out of memory while reading");
+    } catch (const std::length_error&) {
+        return Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
+    } catch (...) {
+        return Status::failure(StatusCode::Invalid, "unexpected exception while reading");
+    }
+}
+
+} // namespace
+
 Status readMrm(const std::uint8_t* data, std::size_t size, MrmFile& out, const ReadOptions& options) {
     out = MrmFile{};
-    Status status;
-    try {
-        if (data == nullptr && size != 0) return Status::failure(StatusCode::BadRequest, "null data");
-        status = Reader(data, size, out, options).run();
-    } catch (const std::bad_alloc&) {
-        status = Status::failure(StatusCode::LimitExceeded, "out of memory while reading");
-    } catch (const std::length_error&) {
-        status = Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
-    } catch (...) {
-        status = Status::failure(StatusCode::Invalid, "unexpected exception while reading");
-    }
+    if (data == nullptr && size != 0) return Status::failure(StatusCode::BadRequest, "null data");
+    const Status status = guarded([&] {
+        Reader reader(out, options);
+        Status s = reader.advance(data, 0, size);
+        return s.ok() ? reader.finish() : s;
+    });
     if (!status.ok()) out = MrmFile{};
     return status;
+}
+
+struct MrmStreamReader::State {
+    explicit State(const ReadOptions& o) : options(o), reader(file, options) {}
+    ReadOptions options;
+    MrmFile file;
+    Reader reader;
+    std::vector<std::uint8_t> pending; // the bytes from reader.position() on
+    std::uint64_t received = 0;
+    Status status;
+};
+
+MrmStreamReader::MrmStreamReader(const ReadOptions& options) : state_(std::make_unique<State>(options)) {}
+MrmStreamReader::~MrmStreamReader() = default;
+MrmStreamReader::MrmStreamReader(MrmStreamReader&&) noexcept = default;
+MrmStreamReader& MrmStreamReader::operator=(MrmStreamReader&&) noexcept = default;
+
+Status MrmStreamReader::feed(const std::uint8_t* data, std::size_t size) {
+    State& st = *state_;
+    if (!st.status.ok()) return st.status;
+    if (data == nullptr && size != 0) return Status::failure(StatusCode::BadRequest, "null data");
+    st.status = guarded([&] {
+        // Bytes that complete no chunk are kept; parsed ones are dropped, so memory is the
+        // decoded file plus at most one chunk in flight.
+        const std::uint64_t before = st.reader.position();
+        Status s;
+        if (st.pending.empty()) { // parse straight from the caller's bytes, then keep the rest
+            s = st.reader.advance(data, st.received, size);
+            const std::uint64_t used = st.reader.position() - before;
+            if (s.ok()) st.pending.assign(data + used, data + size);
+        } else {
+            st.pending.insert(st.pending.end(), data, data + size);
+            s = st.reader.advance(st.pending.data(), before, st.pending.size());
+            if (s.ok()) st.pending.erase(st.pending.begin(), st.pending.begin() + std::ptrdiff_t(st.reader.position() - before));
+        }
+        st.received += size;
+        return s;
+    });
+    if (!st.status.ok()) st.file = MrmFile{};
+    return st.status;
+}
+
+Status MrmStreamReader::finish() {
+    State& st = *state_;
+    if (st.status.ok()) st.status = st.reader.finish();
+    if (!st.status.ok()) st.file = MrmFile{};
+    return st.status;
+}
+
+const MrmFile& MrmStreamReader::file() const {
+    return state_->file;
+}
+std::uint64_t MrmStreamReader::bytesReceived() const {
+    return state_->received;
+}
+bool MrmStreamReader::tableReady() const {
+    return state_->status.ok() && state_->file.checkpoints.size() == std::size_t(state_->file.header.segmentCount) + 1 &&
+           !state_->file.checkpoints.empty();
 }
 
 } // namespace mrmesh::format

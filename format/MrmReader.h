@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,29 @@ struct ReadOptions {
 // CKPT. Every other failure names the rule and the offset in its message. `out` is reset to
 // an empty MrmFile on failure. Never throws.
 Status readMrm(const std::uint8_t* data, std::size_t size, MrmFile& out, const ReadOptions& options = {});
+
+// The same reader fed as bytes arrive, in any chunking: after every feed(), file() is what
+// readMrm would give for the bytes so far (same segments, reachedCheckpoint and complete),
+// except that a stream cut inside the header chunks is not yet an error. finish() says the
+// data ended (Truncated before the checkpoint table is complete). Errors are sticky and
+// leave file() empty. Memory: the decoded file plus the bytes of at most one chunk in flight.
+class MrmStreamReader {
+  public:
+    explicit MrmStreamReader(const ReadOptions& options = {});
+    ~MrmStreamReader();
+    MrmStreamReader(MrmStreamReader&&) noexcept;
+    MrmStreamReader& operator=(MrmStreamReader&&) noexcept;
+
+    Status feed(const std::uint8_t* data, std::size_t size);
+    Status finish();
+    const MrmFile& file() const;
+    std::uint64_t bytesReceived() const;
+    bool tableReady() const; // HEAD, BASE and CKPT are read: the checkpoint table is known
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 // An edge index that two of segments[first, last) both carry (spec §7: no edge of a level is
 // in two segments), or nothing. Each segment's edges must already be strictly increasing.
