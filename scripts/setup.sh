@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   doctest-dev
   clang libclang-rt-14-dev
+  emscripten
 )
 
 missing=()
@@ -31,4 +32,22 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present" >&2
+fi
+
+# web/ (the WebAssembly decoder's wrapper, example and tests): three, playwright-core and
+# zstd-napi, pinned by web/package-lock.json. zstd-napi is there for the zstd C sources it
+# ships, which scripts/build-wasm.sh compiles; --ignore-scripts keeps npm from building or
+# fetching its native addon. Its tests (tests/test_wasm.cpp) skip without node or these.
+web_dir="$(cd "$(dirname "$0")/.." && pwd)/web"
+if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
+  web_stamp="$web_dir/node_modules/.mrmesh-lock-installed"
+  if [ -f "$web_stamp" ] && cmp -s "$web_stamp" "$web_dir/package-lock.json"; then
+    echo "setup: web node_modules up to date" >&2
+  else
+    echo "setup: npm ci in web" >&2
+    (cd "$web_dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
+    cp "$web_dir/package-lock.json" "$web_stamp"
+  fi
+else
+  echo "setup: node or npm not found; the WebAssembly tests (web/) will be skipped" >&2
 fi
