@@ -9,9 +9,16 @@ jobs=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
+# The WebAssembly decoder for tests/test_wasm.cpp (about a minute on 2 cores); without
+# emscripten or web/node_modules those tests skip.
+if command -v emcmake >/dev/null 2>&1 && [ -d web/node_modules/zstd-napi ]; then
+  bash scripts/build-wasm.sh
+else
+  echo "run-tests: emscripten or web/node_modules missing; the wasm tests will be skipped" >&2
+fi
 ctest --test-dir build --output-on-failure -j "$jobs"
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMESH_SANITIZE=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow  # "slow": statistics-heavy tests, run in Release only
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|js"  # "slow": statistics-heavy tests; "js": node's clients, not our code; Release only
