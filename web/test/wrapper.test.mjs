@@ -155,3 +155,40 @@ test('errors are thrown as MrmeshError with the result name and the decoder mess
   assert.throws(() => second.feed(corrupt), (e) => e instanceof MrmeshError && e.result === 'MRM_ERROR_CHECKSUM');
   second.destroy();
 });
+
+test('the decoder options reach the C API: memory limit and face limit', () => {
+  const run = (options) => {
+    const decoder = new MrmeshDecoder(module, options);
+    try {
+      decoder.feed(sample.bytes);
+      decoder.finish();
+      return decoder.decode();
+    } finally {
+      decoder.destroy();
+    }
+  };
+  assert.equal(run({}).triangleCount, sample.info.checkpoints.at(-1).faces);
+  assert.throws(() => run({ memoryLimit: 20000 }), (e) => e instanceof MrmeshError && e.result === 'MRM_ERROR_OUT_OF_MEMORY');
+  // The finest level is K^5 of 52 base faces.
+  assert.throws(() => run({ maxFaces: 100 }), (e) => e instanceof MrmeshError && e.result === 'MRM_ERROR_LIMIT');
+});
+
+test('a geomorph blends from the coarse surface to the fine mesh', () => {
+  const decoder = fedDecoder(sample.bytes);
+  const last = sample.info.checkpoints.length - 1;
+  const fine = decoder.decodeMorph(1, last);
+  checkMesh(fine, cliDecode([]));
+  const [at0, at1, half] = [0, 1, 0.5].map((t) => decoder.morphPositions(t));
+  assert.deepEqual(at1, fine.positions, 't = 1 is the fine mesh');
+  let moved = 0;
+  for (let i = 0; i < at0.length; ++i) {
+    moved = Math.max(moved, Math.abs(at1[i] - at0[i]));
+    const mid = (at0[i] + at1[i]) / 2;
+    assert.ok(Math.abs(half[i] - mid) <= 1e-6 * (1 + Math.abs(mid)), `coordinate ${i} at t = 0.5`);
+  }
+  // Spec §12: at every parameter point each checkpoint is within δ_k < its bound of the remesh
+  // ρ^J, so the two surfaces at one point differ by less than the sum (plus binary32 rounding).
+  const bounds = sample.info.checkpoints[1].error_bound + sample.info.checkpoints[last].error_bound;
+  assert.ok(moved > 0 && moved <= bounds + 1e-6, `vertices move ${moved} (bounds ${bounds})`);
+  decoder.destroy();
+});
