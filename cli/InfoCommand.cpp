@@ -21,7 +21,7 @@ int runInfo(const InfoCommandOptions& o, const Context&) {
     const format::MrmFile file = readMrmFile(o.input);
     const format::Header& h = file.header;
     const double diagonal = diagonalOf(h);
-    const std::vector<format::Checkpoint>& cps = file.checkpoints;
+    const format::Vector<format::Checkpoint>& cps = file.checkpoints;
     std::vector<std::uint64_t> levelBytes(h.levels, 0), levelCoefficients(h.levels, 0);
     for (std::size_t k = 1; k < cps.size(); ++k) {
         levelBytes[cps[k].level] += cps[k].endOffset - cps[k - 1].endOffset;

@@ -52,7 +52,7 @@ std::string describeStatus(const format::Status& s) {
     return std::string(what) + ": " + s.message;
 }
 
-nlohmann::json checkpointsJson(const std::vector<format::Checkpoint>& checkpoints) {
+nlohmann::json checkpointsJson(const format::Vector<format::Checkpoint>& checkpoints) {
     nlohmann::json list = nlohmann::json::array();
     for (const format::Checkpoint& c : checkpoints)
         list.push_back({{"coefficients", c.coefficients},

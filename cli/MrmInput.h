@@ -17,7 +17,7 @@ format::MrmFile readMrmFile(const std::string& path, std::uint64_t byteLimit = ~
 double diagonalOf(const format::Header& h);
 
 // The checkpoint table as `info --json` and `encode --stats` print it.
-nlohmann::json checkpointsJson(const std::vector<format::Checkpoint>& checkpoints);
+nlohmann::json checkpointsJson(const format::Vector<format::Checkpoint>& checkpoints);
 
 // A Status as a user reads it: what went wrong in words, then the reader's details.
 std::string describeStatus(const format::Status& s);

@@ -6,14 +6,14 @@
 
 namespace mrmesh::format {
 
-Status buildBaseEdges(const std::vector<std::array<std::uint32_t, 3>>& faces, std::uint32_t vertexCount,
+Status buildBaseEdges(std::span<const std::array<std::uint32_t, 3>> faces, std::uint32_t vertexCount,
                       EdgeTable& out) {
     out = {};
     const std::size_t sideCount = 3 * faces.size();
     // Sort the sides by undirected key rather than hashing: deterministic, O(n log n), and
     // no allocation proportional to anything but the (already bounded) face count.
-    std::vector<std::uint64_t> keyed(sideCount);
-    std::vector<char> used(vertexCount, 0);
+    Vector<std::uint64_t> keyed(sideCount);
+    Vector<char> used(vertexCount, 0);
     for (std::size_t t = 0; t < faces.size(); ++t) {
         const auto& f = faces[t];
         for (int k = 0; k < 3; ++k) {
@@ -36,14 +36,14 @@ Status buildBaseEdges(const std::vector<std::array<std::uint32_t, 3>>& faces, st
         std::uint32_t a = faces[side / 3][side % 3], b = faces[side / 3][(side % 3 + 1) % 3];
         return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
     };
-    std::vector<std::uint32_t> order(sideCount);
+    Vector<std::uint32_t> order(sideCount);
     for (std::size_t s = 0; s < sideCount; ++s) order[s] = std::uint32_t(s);
     std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
         std::uint64_t kx = keyOf(x), ky = keyOf(y);
         return kx != ky ? kx < ky : x < y; // within a key, the first-met side comes first
     });
     // Groups of equal keys; the group's first side (lowest 3t + k) is where it is first met.
-    std::vector<std::uint32_t> groupOfSide(sideCount), firstSideOfGroup;
+    Vector<std::uint32_t> groupOfSide(sideCount), firstSideOfGroup;
     for (std::size_t i = 0; i < sideCount;) {
         std::size_t j = i;
         while (j < sideCount && keyOf(order[j]) == keyOf(order[i])) ++j;
@@ -61,7 +61,7 @@ Status buildBaseEdges(const std::vector<std::array<std::uint32_t, 3>>& faces, st
         i = j;
     }
     // Number the groups by their first side: edges in first-met order.
-    std::vector<std::uint32_t> edgeOfGroup(firstSideOfGroup.size(), kNoFace);
+    Vector<std::uint32_t> edgeOfGroup(firstSideOfGroup.size(), kNoFace);
     out.faceSides.resize(sideCount);
     for (std::size_t s = 0; s < sideCount; ++s) {
         std::uint32_t g = groupOfSide[s];

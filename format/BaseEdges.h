@@ -2,10 +2,12 @@
 // the way: every later level's numbering is derived from this table without searching.
 #pragma once
 
+#include "format/Allocation.h"
 #include "format/Status.h"
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mrmesh::format {
@@ -13,16 +15,16 @@ namespace mrmesh::format {
 inline constexpr std::uint32_t kNoFace = 0xFFFFFFFFu;
 
 struct EdgeTable {
-    std::vector<std::array<std::uint32_t, 2>> endpoints; // (a, b): the direction first met
+    Vector<std::array<std::uint32_t, 2>> endpoints; // (a, b): the direction first met
     // Face sides 3t + k carrying the edge: [0] agrees with (a, b), [1] runs b → a or is kNoFace.
-    std::vector<std::array<std::uint32_t, 2>> sides;
+    Vector<std::array<std::uint32_t, 2>> sides;
     // Per face side 3t + k: edge index << 1 | 1 when the side runs against the edge.
-    std::vector<std::uint32_t> faceSides;
+    Vector<std::uint32_t> faceSides;
 };
 
 // Fails with Invalid when a face repeats a corner or names a vertex ≥ vertexCount, an edge
 // has three sides or two in the same direction, or a vertex is on no face.
-Status buildBaseEdges(const std::vector<std::array<std::uint32_t, 3>>& faces, std::uint32_t vertexCount,
+Status buildBaseEdges(std::span<const std::array<std::uint32_t, 3>> faces, std::uint32_t vertexCount,
                       EdgeTable& out);
 
 // E_j of spec §9 for j = 0..levels-1 from E_0, r and J; all fit u64 within the §13 limits.

@@ -1,6 +1,9 @@
 // The .mrm file as data: one struct per chunk of spec/FORMAT.md (§3-§8). Reading and writing
 // live in MrmReader.h / MrmWriter.h. Standard library only: the decoder core embeds this.
+// The arrays that grow with the file use the caller's allocation hook (Allocation.h).
 #pragma once
+
+#include "format/Allocation.h"
 
 #include <array>
 #include <cstdint>
@@ -43,8 +46,8 @@ struct Header { // HEAD, §4
 using QuantizedVec = std::array<std::int32_t, 3>;
 
 struct BaseComplexChunk { // BASE, §5
-    std::vector<std::array<std::uint32_t, 3>> faces;
-    std::vector<QuantizedVec> positions; // q_i, not delta coded
+    Vector<std::array<std::uint32_t, 3>> faces;
+    Vector<QuantizedVec> positions; // q_i, not delta coded
 };
 
 struct Checkpoint { // one CKPT record, §6
@@ -58,8 +61,8 @@ struct Checkpoint { // one CKPT record, §6
 
 struct Segment { // SEGM, §7
     std::uint8_t level = 0;
-    std::vector<std::uint32_t> edges; // strictly increasing edge indices of K^level
-    std::vector<QuantizedVec> values; // same length as edges
+    Vector<std::uint32_t> edges; // strictly increasing edge indices of K^level
+    Vector<QuantizedVec> values; // same length as edges
 };
 
 struct ChunkExtent { // where the reader found a chunk (for `mrmesh info`)
@@ -71,9 +74,9 @@ struct ChunkExtent { // where the reader found a chunk (for `mrmesh info`)
 struct MrmFile {
     Header header;
     BaseComplexChunk base;
-    std::vector<Checkpoint> checkpoints; // segmentCount + 1
-    std::vector<Segment> segments;       // a prefix holds only the segments it reached
-    std::string name;                    // ancillary `name`, empty when absent
+    Vector<Checkpoint> checkpoints; // segmentCount + 1
+    Vector<Segment> segments;       // a prefix holds only the segments it reached
+    std::string name;               // ancillary `name`, empty when absent
     // Reading: the last checkpoint the data reached (segments.size()), and whether MEND was seen.
     std::uint32_t reachedCheckpoint = 0;
     bool complete = false;

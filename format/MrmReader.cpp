@@ -97,7 +97,7 @@ class Reader {
     MrmFile& out_;
     const ReadOptions& options_;
     std::unique_ptr<ZSTD_DCtx, DCtxDeleter> dctx_;
-    std::vector<std::uint8_t> content_;        // decompressed frame, reused across chunks
+    Vector<std::uint8_t> content_;             // decompressed frame, reused across chunks
     std::vector<std::uint64_t> edgesPerLevel_; // E_j
     Stage stage_ = Stage::Head;
     std::uint64_t pos_ = 0;
@@ -116,9 +116,9 @@ Status Reader::advance(const std::uint8_t* data, std::uint64_t base, std::size_t
         if (size_ < kPreambleSize) return Status::success();
         const std::uint32_t version = loadU32(data_ + 8);
         if (version == 0 || version > kFormatVersion)
-            return Status::failure(StatusCode::UnsupportedVersion, "format version " + std::to_string(version) +
-                                                                       "; this decoder reads 1 to " +
-                                                                       std::to_string(kFormatVersion));
+            return Status::failure(StatusCode::UnsupportedVersion,
+                                   "format version " + std::to_string(version) +
+                                       "; this decoder reads 1 to " + std::to_string(kFormatVersion));
         pos_ = kPreambleSize;
         preambleRead_ = true;
     }
@@ -482,12 +482,12 @@ Status Reader::closeLevelRun() {
 
 } // namespace
 
-std::optional<std::uint32_t> findRepeatedEdge(const std::vector<Segment>& segments, std::size_t first,
+std::optional<std::uint32_t> findRepeatedEdge(const Vector<Segment>& segments, std::size_t first,
                                               std::size_t last, std::uint64_t edgeCount) {
     std::uint64_t total = 0;
     for (std::size_t i = first; i < last; ++i) total += segments[i].edges.size();
     if (edgeCount <= 32 * total) { // a bitmap of E_j bits costs at most the 4 bytes per edge of a copy
-        std::vector<std::uint64_t> seen(std::size_t((edgeCount + 63) / 64), 0);
+        Vector<std::uint64_t> seen(std::size_t((edgeCount + 63) / 64), 0);
         for (std::size_t i = first; i < last; ++i)
             for (std::uint32_t e : segments[i].edges) {
                 std::uint64_t& word = seen[e >> 6];
@@ -497,7 +497,7 @@ std::optional<std::uint32_t> findRepeatedEdge(const std::vector<Segment>& segmen
             }
         return std::nullopt;
     }
-    std::vector<std::uint32_t> all;
+    Vector<std::uint32_t> all;
     all.reserve(std::size_t(total));
     for (std::size_t i = first; i < last; ++i)
         all.insert(all.end(), segments[i].edges.begin(), segments[i].edges.end());
@@ -540,7 +540,7 @@ struct MrmStreamReader::State {
     ReadOptions options;
     MrmFile file;
     Reader reader;
-    std::vector<std::uint8_t> pending; // the bytes from reader.position() on
+    Vector<std::uint8_t> pending; // the bytes from reader.position() on
     std::uint64_t received = 0;
     Status status;
 };
@@ -566,7 +566,9 @@ Status MrmStreamReader::feed(const std::uint8_t* data, std::size_t size) {
         } else {
             st.pending.insert(st.pending.end(), data, data + size);
             s = st.reader.advance(st.pending.data(), before, st.pending.size());
-            if (s.ok()) st.pending.erase(st.pending.begin(), st.pending.begin() + std::ptrdiff_t(st.reader.position() - before));
+            if (s.ok())
+                st.pending.erase(st.pending.begin(),
+                                 st.pending.begin() + std::ptrdiff_t(st.reader.position() - before));
         }
         st.received += size;
         return s;
@@ -589,7 +591,8 @@ std::uint64_t MrmStreamReader::bytesReceived() const {
     return state_->received;
 }
 bool MrmStreamReader::tableReady() const {
-    return state_->status.ok() && state_->file.checkpoints.size() == std::size_t(state_->file.header.segmentCount) + 1 &&
+    return state_->status.ok() &&
+           state_->file.checkpoints.size() == std::size_t(state_->file.header.segmentCount) + 1 &&
            !state_->file.checkpoints.empty();
 }
 

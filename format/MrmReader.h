@@ -55,7 +55,7 @@ class MrmStreamReader {
 // in two segments), or nothing. Each segment's edges must already be strictly increasing.
 // Uses a bitmap of edgeCount bits when that is no bigger than a sorted copy of the edges, so
 // memory stays proportional to the coefficients present. Shared with the writer.
-std::optional<std::uint32_t> findRepeatedEdge(const std::vector<Segment>& segments, std::size_t first,
+std::optional<std::uint32_t> findRepeatedEdge(const Vector<Segment>& segments, std::size_t first,
                                               std::size_t last, std::uint64_t edgeCount);
 
 } // namespace mrmesh::format

@@ -191,7 +191,7 @@ Status write(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& 
     header.baseVertexCount = std::uint32_t(file.base.positions.size());
     header.baseFaceCount = std::uint32_t(file.base.faces.size());
     header.segmentCount = std::uint32_t(file.segments.size());
-    std::vector<Checkpoint> checkpoints = file.checkpoints;
+    Vector<Checkpoint> checkpoints = file.checkpoints;
     const std::size_t headSize = kHeadFixedSize + 8 * std::size_t(header.levels);
     std::uint64_t offset = kPreambleSize + kChunkOverhead + headSize +
                            (file.name.empty() ? 0 : kChunkOverhead + file.name.size()) + kChunkOverhead +

@@ -24,7 +24,12 @@ using namespace mrmesh::decode;
 
 namespace {
 
-using Flags = std::vector<std::vector<std::uint8_t>>;
+using Flags = CoefficientFlags;
+
+// The decoder's arrays use its allocation hook; tests compare them with plain vectors.
+template <class T> std::vector<T> plain(const format::Vector<T>& v) {
+    return {v.begin(), v.end()};
+}
 using Coefficients = std::vector<std::vector<Vec3d>>;
 
 struct BaseCase {
@@ -241,7 +246,7 @@ void checkTopology(const BaseCase& b, const AdaptiveTriangulation& at) {
     std::set<std::uint32_t> named;
     for (const Face& t : at.triangles) named.insert(t.begin(), t.end());
     CHECK(std::is_sorted(at.vertices.begin(), at.vertices.end()));
-    CHECK(std::vector<std::uint32_t>(named.begin(), named.end()) == at.vertices);
+    CHECK(std::vector<std::uint32_t>(named.begin(), named.end()) == plain(at.vertices));
 
     const MeshTopology t0 = analyzeTopology(baseMesh(b)), t = analyzeTopology(compactMesh(at));
     CHECK(t.manifold());
@@ -361,7 +366,7 @@ TEST_CASE("adaptiveTriangulationSplitsExactlyWhereTheFunctionIsNotLinear") {
                 const AdaptiveTriangulation at = buildAdaptiveTriangulation(h, wavelet, flagsOf(w));
                 const ReferenceLeaves ref = referenceLeaves(h, lattice, synthesize(h, wavelet, b, w));
                 CHECK(at.leaves == ref.leaves);
-                CHECK(at.vertices == ref.vertices);
+                CHECK(plain(at.vertices) == ref.vertices);
                 CHECK(at.triangles.size() == ref.triangles); // leaves + hanging vertices
             }
     }
@@ -379,8 +384,8 @@ TEST_CASE("adaptiveTriangulationOfZeroCoefficientsIsTheBaseComplex") {
                 Flags zero(depth);
                 for (int j = 0; j < depth; ++j) zero[j].assign(h.levels[j].edgeCount(), 0);
                 const AdaptiveTriangulation at = buildAdaptiveTriangulation(h, wavelet, zero);
-                CHECK(at.triangles == b.faces);
-                CHECK(at.vertices == baseVertices);
+                CHECK(plain(at.triangles) == b.faces);
+                CHECK(plain(at.vertices) == baseVertices);
                 CHECK(at.leaves == b.faces.size());
             }
     }
@@ -403,7 +408,7 @@ TEST_CASE("adaptiveTriangulationOfAllNonzeroCoefficientsIsTheUniformMesh") {
             CHECK(at.triangles.size() == b.faces.size() << (2 * J));
             CHECK(at.leaves == at.triangles.size());
             CHECK(at.vertices.size() == h.levels[J].vertexCount);
-            CHECK(canonical(at.triangles) == canonical(h.levels[J].faces));
+            CHECK(canonical(plain(at.triangles)) == canonical(h.levels[J].faces));
         }
     }
 }

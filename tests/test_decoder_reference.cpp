@@ -98,7 +98,7 @@ struct Builder {
 };
 
 AdaptiveTriangulation referenceTriangulation(const SubdivisionHierarchy& h, format::Wavelet wavelet,
-                                             const std::vector<std::vector<std::uint8_t>>& nonzero) {
+                                             const CoefficientFlags& nonzero) {
     Builder b{h, int(nonzero.size()), {}, {}, {}};
     const int depth = b.depth;
     auto carries = [&](int j, std::uint32_t e) { return e < nonzero[j].size() && nonzero[j][e] != 0; };
@@ -178,7 +178,7 @@ Reference referenceDecode(const format::MrmFile& f, std::uint32_t k, int depth, 
     for (std::size_t i = 0; i < c.size(); ++i)
         for (int a = 0; a < 3; ++a)
             c[i][a] = f.header.origin[a] + f.header.baseStep * double(f.base.positions[i][a]);
-    std::vector<Flags> nonzero(depth);
+    CoefficientFlags nonzero(depth);
     for (int j = 0; j < depth; ++j) {
         std::vector<Vec3d> w(h.levels[j].edgeCount(), Vec3d{0, 0, 0});
         nonzero[j].assign(h.levels[j].edgeCount(), 0);

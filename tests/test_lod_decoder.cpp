@@ -40,9 +40,9 @@ SubdivisionHierarchy hierarchyOf(const format::MrmFile& f, int levels) {
 }
 
 // Flags of the non-zero coefficients of segments 1..k, one vector per level below `depth`.
-std::vector<std::vector<std::uint8_t>> flagsUpTo(const format::MrmFile& f, const SubdivisionHierarchy& h,
-                                                 std::uint32_t k, int depth) {
-    std::vector<std::vector<std::uint8_t>> nz(depth);
+CoefficientFlags flagsUpTo(const format::MrmFile& f, const SubdivisionHierarchy& h, std::uint32_t k,
+                           int depth) {
+    CoefficientFlags nz(depth);
     for (int j = 0; j < depth; ++j) nz[j].assign(h.levels[j].edgeCount(), 0);
     for (std::uint32_t c = 0; c < k; ++c) {
         const format::Segment& s = f.segments[c];

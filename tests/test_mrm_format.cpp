@@ -617,10 +617,10 @@ TEST_CASE("readMrmRejectsANameThatIsTooLongOrNotUtf8") {
 
 TEST_CASE("mrmFindRepeatedEdgeFindsAnEdgeInTwoSegmentsWithBitmapAndWithSort") {
     auto segments = [](std::vector<std::vector<std::uint32_t>> lists) {
-        std::vector<Segment> s;
+        Vector<Segment> s;
         for (auto& l : lists) {
             Segment seg;
-            seg.edges = l;
+            seg.edges.assign(l.begin(), l.end());
             seg.values.resize(l.size());
             s.push_back(seg);
         }

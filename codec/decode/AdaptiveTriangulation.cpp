@@ -14,7 +14,7 @@ namespace mrmesh::decode {
 
 namespace {
 
-using Flags = std::vector<std::uint8_t>;
+using Flags = format::Vector<std::uint8_t>;
 
 // The view of SubdivisionHierarchy.
 struct FullLevels {
@@ -48,10 +48,10 @@ struct LeanLevels {
 
 template <class Levels> struct Builder {
     const Levels& h;
-    int depth;                    // nonzero.size(): faces of K^depth are never split
-    std::vector<Flags> split;     // split[j][t] for j < depth
-    std::vector<Flags> edgeSplit; // edgeSplit[j][e]: a face of K^j with side e is split
-    std::vector<std::uint32_t> ring;
+    int depth;                       // nonzero.size(): faces of K^depth are never split
+    format::Vector<Flags> split;     // split[j][t] for j < depth
+    format::Vector<Flags> edgeSplit; // edgeSplit[j][e]: a face of K^j with side e is split
+    format::Vector<std::uint32_t> ring;
     AdaptiveTriangulation out;
 
     // Vertices strictly inside edge g of K^level, in the direction of the leaf's side (against:
@@ -129,10 +129,10 @@ template <class Levels> struct Builder {
         emit(start, n, i, i + 1, k);
     }
 
-    void computeSplitFlags(bool lifted, const std::vector<Flags>& nonzero) {
+    void computeSplitFlags(bool lifted, const format::Vector<Flags>& nonzero) {
         auto carries = [&](int j, std::uint32_t e) { return e < nonzero[j].size() && nonzero[j][e] != 0; };
         // D(v) of §11, only needed for rule (b). Levels fit a signed byte (J ≤ 15).
-        std::vector<std::int8_t> highest;
+        format::Vector<std::int8_t> highest;
         if (lifted && depth > 0) {
             highest.assign(h.vertexCount(depth), -1);
             for (int j = 0; j < depth; ++j)
@@ -161,19 +161,19 @@ template <class Levels> struct Builder {
         }
     }
 
-    void run(bool lifted, const std::vector<Flags>& nonzero) {
+    void run(bool lifted, const format::Vector<Flags>& nonzero) {
         computeSplitFlags(lifted, nonzero);
         // Top-down through the split faces only: sparse coefficients visit few faces here.
         // First every level's faces with a split parent (increasing, as children 4t + c of an
         // increasing list are), marking the sides of the split ones; then the leaves, level
         // by level in that order, once every finer edge flag is known.
-        std::vector<std::vector<std::uint32_t>> visited(1);
+        format::Vector<format::Vector<std::uint32_t>> visited(1);
         visited[0].resize(h.faceCount(0));
         for (std::uint32_t t = 0; t < visited[0].size(); ++t) visited[0][t] = t;
         edgeSplit.resize(depth);
         for (int j = 0; j < depth; ++j) {
             edgeSplit[j].assign(h.edgeCount(j), 0);
-            std::vector<std::uint32_t> next;
+            format::Vector<std::uint32_t> next;
             for (std::uint32_t t : visited[j])
                 if (split[j][t]) {
                     for (int k = 0; k < 3; ++k) edgeSplit[j][h.side(j, t, k) >> 1] = 1;
@@ -188,7 +188,7 @@ template <class Levels> struct Builder {
 
         // Every vertex of the triangulation is a leaf corner; hanging vertices are corners of
         // finer leaves, so the triangles name them all.
-        std::vector<std::uint8_t> used(h.vertexCount(depth), 0);
+        format::Vector<std::uint8_t> used(h.vertexCount(depth), 0);
         for (const Face& f : out.triangles)
             for (std::uint32_t v : f) used[v] = 1;
         for (std::uint32_t v = 0; v < used.size(); ++v)
@@ -198,7 +198,7 @@ template <class Levels> struct Builder {
 
 template <class Levels>
 AdaptiveTriangulation triangulate(const Levels& levels, format::Wavelet wavelet,
-                                  const std::vector<Flags>& nonzero) {
+                                  const format::Vector<Flags>& nonzero) {
     Builder<Levels> b{levels, int(nonzero.size()), {}, {}, {}, {}};
     b.run(wavelet == format::Wavelet::Lifted, nonzero);
     return std::move(b.out);
@@ -207,12 +207,12 @@ AdaptiveTriangulation triangulate(const Levels& levels, format::Wavelet wavelet,
 } // namespace
 
 AdaptiveTriangulation buildAdaptiveTriangulation(const SubdivisionHierarchy& h, format::Wavelet wavelet,
-                                                 const std::vector<std::vector<std::uint8_t>>& nonzero) {
+                                                 const CoefficientFlags& nonzero) {
     return triangulate(FullLevels{h}, wavelet, nonzero);
 }
 
 AdaptiveTriangulation buildAdaptiveTriangulation(const LeanHierarchy& h, format::Wavelet wavelet,
-                                                 const std::vector<std::vector<std::uint8_t>>& nonzero) {
+                                                 const CoefficientFlags& nonzero) {
     return triangulate(LeanLevels{h}, wavelet, nonzero);
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,7 @@ struct Result {
     Buffer<Vec3d> normalSums;
     Buffer<std::uint32_t> chartFaces;
     Buffer<std::array<double, 2>> chartBarycentric;
+    Buffer<Vec3d> morphFrom;
     std::uint32_t checkpoint = 0;
     double errorBound = 0;
     int level = 0;
@@ -83,8 +85,8 @@ void computeNormalSums(Result& r) {
 // The coefficients of level j in segments `segments`, sorted by edge (each segment's edges
 // increase; several segments interleave). An edge in two segments is Invalid, reported for
 // the first repeat in segment order, as a dense scan would.
-Status gatherCoefficients(const format::MrmFile& f, int j, const std::vector<std::uint32_t>& segments,
-                          std::vector<SparseCoefficient>& w) {
+Status gatherCoefficients(const format::MrmFile& f, int j, const format::Vector<std::uint32_t>& segments,
+                          format::Vector<SparseCoefficient>& w) {
     w.clear();
     const double step = f.header.levelStep[j];
     for (std::uint32_t si : segments) {
@@ -97,7 +99,7 @@ Status gatherCoefficients(const format::MrmFile& f, int j, const std::vector<std
     }
     if (segments.size() < 2) return Status::success();
     // Stable: of two equal edges the later one in segment order follows.
-    std::vector<std::uint32_t> order(w.size());
+    format::Vector<std::uint32_t> order(w.size());
     for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return w[a].edge < w[b].edge; });
@@ -107,7 +109,7 @@ Status gatherCoefficients(const format::MrmFile& f, int j, const std::vector<std
     if (firstRepeat != kNone)
         return fail(StatusCode::Invalid, "edge " + num(w[firstRepeat].edge) + " of level " +
                                              std::to_string(j) + " appears in two segments");
-    std::vector<SparseCoefficient> sorted(w.size());
+    format::Vector<SparseCoefficient> sorted(w.size());
     for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = w[order[i]];
     w.swap(sorted);
     return Status::success();
@@ -176,6 +178,13 @@ Status chooseCheckpoint(const format::MrmFile& f, const LodRequest& request, con
     case LodMode::Complete:
         k = reached;
         return Status::success();
+    case LodMode::Checkpoint:
+        if (request.checkpoint > reached)
+            return fail(StatusCode::BadRequest, "checkpoint " + num(request.checkpoint) +
+                                                    " is not reached; the data reaches checkpoint " +
+                                                    num(reached));
+        k = request.checkpoint;
+        return Status::success();
     case LodMode::Level: {
         const int L = request.level, J = f.header.levels;
         if (L < 0 || L > J)
@@ -238,8 +247,10 @@ Status chooseCheckpoint(const format::MrmFile& f, const LodRequest& request, con
     return fail(StatusCode::BadRequest, "unknown LOD mode");
 }
 
-Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeOptions& options,
-              Result& out) {
+// morphFrom: with a value ≤ the chosen checkpoint, also synthesize that checkpoint's
+// coefficients over the same hierarchy into out.morphFrom.
+Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeOptions& options, Result& out,
+              std::optional<std::uint32_t> morphFrom = std::nullopt) {
     if (Status s = checkFile(f); !s.ok()) return s;
     std::uint32_t k = 0;
     if (Status s = chooseCheckpoint(f, request, options, k); !s.ok()) return s;
@@ -261,14 +272,17 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
                     "checkpoint " + num(k) + " needs level " + std::to_string(depth) + " of the hierarchy, " +
                         num(r << (2 * depth)) + " faces, above the limit of " + num(options.maxFaces));
 
-    std::vector<Face> baseFaces(f.base.faces.begin(), f.base.faces.end());
+    format::Vector<Face> baseFaces(f.base.faces.begin(), f.base.faces.end());
     LeanHierarchy h;
     if (Status s =
             buildLeanHierarchy(baseFaces, std::uint32_t(f.base.positions.size()), depth, options.maxFaces, h);
         !s.ok())
         return s;
     const std::vector<std::uint64_t> edgeCounts = format::edgeCountsPerLevel(h.edgeCounts[0], r, J);
-    std::vector<std::vector<std::uint32_t>> segmentsOfLevel(depth);
+    if (morphFrom && *morphFrom > k)
+        return fail(StatusCode::BadRequest, "a morph goes from a coarser checkpoint (" + num(*morphFrom) +
+                                                ") to a finer one (" + num(k) + ")");
+    format::Vector<format::Vector<std::uint32_t>> segmentsOfLevel(depth), morphSegmentsOfLevel(depth);
     for (std::uint32_t c = 0; c < k; ++c) {
         const format::Segment& s = f.segments[c];
         if (!s.edges.empty() && s.edges.back() >= edgeCounts[s.level])
@@ -276,6 +290,7 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
                                                  " of " + num(edgeCounts[s.level]) + " at level " +
                                                  std::to_string(s.level));
         if (s.level < depth) segmentsOfLevel[s.level].push_back(c);
+        if (s.level < depth && morphFrom && c < *morphFrom) morphSegmentsOfLevel[s.level].push_back(c);
     }
 
     Buffer<Vec3d> c;
@@ -283,13 +298,22 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
     c.resize(f.base.positions.size());
     for (std::size_t i = 0; i < c.size(); ++i)
         for (int a = 0; a < 3; ++a) c[i][a] = hd.origin[a] + hd.baseStep * double(f.base.positions[i][a]);
+    Buffer<Vec3d> coarse;
+    if (morphFrom) {
+        coarse.reserve(h.vertexCounts[depth]);
+        coarse.assign(c.begin(), c.end());
+    }
 
-    std::vector<std::vector<std::uint8_t>> nonzero(uniform ? 0 : depth);
-    std::vector<SparseCoefficient> w;
+    format::Vector<format::Vector<std::uint8_t>> nonzero(uniform ? 0 : depth);
+    format::Vector<SparseCoefficient> w;
     LiftingWeightCache weights(hd.wavelet);
     for (int j = 0; j < depth; ++j) {
         if (Status s = gatherCoefficients(f, j, segmentsOfLevel[j], w); !s.ok()) return s;
         synthesizeLeanLevel(h, j, hd.wavelet, w, weights, c);
+        if (morphFrom) {
+            if (Status s = gatherCoefficients(f, j, morphSegmentsOfLevel[j], w); !s.ok()) return s;
+            synthesizeLeanLevel(h, j, hd.wavelet, w, weights, coarse);
+        }
         if (!uniform) {
             // Flags from q, as §7 says; a positive finite step times q ≠ 0 is never 0 anyway.
             nonzero[j].assign(h.edgeCounts[j], 0);
@@ -315,6 +339,7 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         if (Status s = computeBasePoints(h, depth, basePoints); !s.ok()) return s;
     if (uniform) {
         out.positions = std::move(c);
+        out.morphFrom = std::move(coarse);
         if (depth == 0)
             out.triangles.assign(baseFaces.begin(), baseFaces.end());
         else
@@ -348,11 +373,13 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
                                              " faces and " + num(cp.vertices) +
                                              " vertices; its coefficients give " + num(at.triangles.size()) +
                                              " and " + num(at.vertices.size()));
-    std::vector<std::uint32_t> compact(c.size(), kNone);
+    format::Vector<std::uint32_t> compact(c.size(), kNone);
     out.positions.resize(at.vertices.size());
+    if (morphFrom) out.morphFrom.resize(at.vertices.size());
     for (std::uint32_t i = 0; i < at.vertices.size(); ++i) {
         compact[at.vertices[i]] = i;
         out.positions[i] = c[at.vertices[i]];
+        if (morphFrom) out.morphFrom[i] = coarse[at.vertices[i]];
     }
     out.triangles.resize(at.triangles.size());
     for (std::size_t t = 0; t < at.triangles.size(); ++t)
@@ -373,6 +400,19 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
 
 format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest& request,
                                    const DecodeOptions& options) {
+    return run(file, request, options, std::nullopt);
+}
+
+format::Status LodDecoder::prepareMorph(const format::MrmFile& file, std::uint32_t coarse, std::uint32_t fine,
+                                        const DecodeOptions& options) {
+    LodRequest request;
+    request.mode = LodMode::Checkpoint;
+    request.checkpoint = fine;
+    return run(file, request, options, coarse);
+}
+
+format::Status LodDecoder::run(const format::MrmFile& file, const LodRequest& request,
+                               const DecodeOptions& options, std::optional<std::uint32_t> morphFrom) {
     positions_ = {};
     triangles_ = {};
     parent_ = {};
@@ -381,13 +421,14 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     chartFaces_ = {};
     chartBarycentric_ = {};
     charts_ = false;
+    morphFrom_ = {};
     checkpoint_ = 0;
     errorBound_ = 0;
     level_ = 0;
     Result result;
     Status status;
     try {
-        status = decode(file, request, options, result);
+        status = decode(file, request, options, result, morphFrom);
         if (status.ok()) computeNormalSums(result);
     } catch (const std::bad_alloc&) {
         return fail(StatusCode::LimitExceeded, "out of memory while decoding");
@@ -404,6 +445,7 @@ format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest
     chartFaces_ = std::move(result.chartFaces);
     chartBarycentric_ = std::move(result.chartBarycentric);
     charts_ = options.charts;
+    morphFrom_ = std::move(result.morphFrom);
     checkpoint_ = result.checkpoint;
     errorBound_ = result.errorBound;
     level_ = result.level;
@@ -447,6 +489,14 @@ void LodDecoder::writeNormals(float* out) const {
         for (int k = 0; k < 3; ++k)
             *out++ = length > 0 && std::isfinite(length) ? float(s[k] / length) : 0.0f;
     }
+}
+
+bool LodDecoder::writeMorphPositions(double t, float* out) const {
+    if (morphFrom_.size() != positions_.size() || positions_.empty()) return false;
+    const double s = 1 - t;
+    for (std::size_t v = 0; v < positions_.size(); ++v)
+        for (int a = 0; a < 3; ++a) *out++ = float(s * morphFrom_[v][a] + t * positions_[v][a]);
+    return true;
 }
 
 bool LodDecoder::writeCharts(std::uint32_t* baseFaces, double* barycentric) const {

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace mrmesh::decode {
@@ -23,6 +24,7 @@ enum class LodMode {
     // The last reached checkpoint whose output has ≤ faces triangles: CKPT.faces, or r·4^depth
     // when DecodeOptions::adaptive is false.
     Faces,
+    Checkpoint, // checkpoint `checkpoint`, which the data must have reached
 };
 
 struct LodRequest {
@@ -30,6 +32,7 @@ struct LodRequest {
     int level = 0;
     double tolerance = 0;    // absolute, in the file's units
     std::uint64_t faces = 0; // triangle budget
+    std::uint32_t checkpoint = 0;
 };
 
 struct DecodeOptions {
@@ -48,6 +51,12 @@ class LodDecoder {
     // checkpoint whose CKPT faces or vertices disagree with its coefficients (adaptive output).
     format::Status prepare(const format::MrmFile& file, const LodRequest& request,
                            const DecodeOptions& options = {});
+    // A geomorph (Eck et al. §1): the mesh of checkpoint `fine`, as prepare() gives it, plus for
+    // every vertex where the surface of checkpoint `coarse` ≤ fine passes at the same parameter
+    // point. Synthesis is linear and its prediction is the midpoint, so the coarse surface over
+    // the finer hierarchy is exactly the coarse level's; writeMorphPositions(t) then blends.
+    format::Status prepareMorph(const format::MrmFile& file, std::uint32_t coarse, std::uint32_t fine,
+                                const DecodeOptions& options = {});
 
     std::uint64_t vertexCount() const;
     std::uint64_t triangleCount() const;
@@ -67,8 +76,13 @@ class LodDecoder {
     // triangle), exact dyadic values. Corners keep their order, so the triangle's orientation
     // in the base face is the base face's.
     bool writeCharts(std::uint32_t* baseFaces, double* barycentric) const;
+    // Only after prepareMorph() (else false, nothing written): (1 − t)·coarse + t·fine per vertex.
+    bool writeMorphPositions(double t, float* out) const;
 
   private:
+    format::Status run(const format::MrmFile& file, const LodRequest& request, const DecodeOptions& options,
+                       std::optional<std::uint32_t> morphFrom);
+
     Buffer<Vec3d> positions_; // output vertices
     // Output indices. A uniform K^J (J > 0) keeps K^{J-1}'s tables instead, half the memory,
     // and writeIndices() makes the children straight into the caller's buffer.
@@ -81,6 +95,7 @@ class LodDecoder {
     Buffer<std::uint32_t> chartFaces_;               // with DecodeOptions::charts
     Buffer<std::array<double, 2>> chartBarycentric_; // 3 per triangle
     bool charts_ = false;
+    Buffer<Vec3d> morphFrom_; // prepareMorph: the coarse surface at each output vertex
     std::uint32_t checkpoint_ = 0;
     double errorBound_ = 0;
     int level_ = 0;

@@ -25,17 +25,17 @@ format::Status checkLevels(std::size_t baseFaceCount, int levels, std::uint64_t 
 
 } // namespace
 
-format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
+format::Status buildSubdivisionHierarchy(std::span<const Face> baseFaces, std::uint32_t baseVertexCount,
                                          int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out) {
     out = {};
     if (format::Status s = checkLevels(baseFaces.size(), levels, maxFaces); !s.ok()) return s;
     format::EdgeTable edges;
     if (format::Status s = format::buildBaseEdges(baseFaces, baseVertexCount, edges); !s.ok()) return s;
     HierarchyLevel base;
-    base.faces = baseFaces;
-    base.faceSides = std::move(edges.faceSides);
-    base.edges = std::move(edges.endpoints);
-    base.edgeSides = std::move(edges.sides);
+    base.faces.assign(baseFaces.begin(), baseFaces.end());
+    base.faceSides.assign(edges.faceSides.begin(), edges.faceSides.end());
+    base.edges.assign(edges.endpoints.begin(), edges.endpoints.end());
+    base.edgeSides.assign(edges.sides.begin(), edges.sides.end());
     base.vertexCount = baseVertexCount;
     out.baseVertexCount = baseVertexCount;
     out.fan.assign(baseVertexCount, 0);
@@ -92,8 +92,8 @@ void addHierarchyLevel(SubdivisionHierarchy& h) {
     h.levels.push_back(std::move(f));
 }
 
-format::Status buildLeanHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
-                                  int levels, std::uint64_t maxFaces, LeanHierarchy& out) {
+format::Status buildLeanHierarchy(std::span<const Face> baseFaces, std::uint32_t baseVertexCount, int levels,
+                                  std::uint64_t maxFaces, LeanHierarchy& out) {
     out = {};
     if (format::Status s = checkLevels(baseFaces.size(), levels, maxFaces); !s.ok()) return s;
     format::EdgeTable edges;

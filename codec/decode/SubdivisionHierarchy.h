@@ -4,6 +4,7 @@
 // lookups alone (no hashing), which is what makes synthesis linear-time and fast.
 #pragma once
 
+#include "format/Allocation.h"
 #include "format/BaseEdges.h"
 #include "format/Status.h"
 
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <span>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -46,7 +48,7 @@ struct SubdivisionHierarchy {
 
 // Validates K⁰ (spec §5) and builds levels 0..levels. Fails with LimitExceeded when the
 // finest level would have more than maxFaces faces (checked before allocating).
-format::Status buildSubdivisionHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
+format::Status buildSubdivisionHierarchy(std::span<const Face> baseFaces, std::uint32_t baseVertexCount,
                                          int levels, std::uint64_t maxFaces, SubdivisionHierarchy& out);
 
 // Appends level J+1 (the caller checks the face budget).
@@ -62,10 +64,12 @@ inline std::uint32_t ancestorFace(std::uint32_t t, int level, int ancestorLevel)
 // std::vector's resize() value-initializes; for arrays that are written in full right after,
 // that is a wasted pass over memory. This allocator default-initializes instead (no zeroing
 // for trivial types); explicit values (resize(n, value), assign) still work as usual.
-template <class T> struct UninitializedAllocator : std::allocator<T> {
+template <class T> struct UninitializedAllocator : format::HookedAllocator<T> {
     template <class U> struct rebind { using other = UninitializedAllocator<U>; };
     UninitializedAllocator() = default;
-    template <class U> UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>& other) noexcept
+        : format::HookedAllocator<T>(other) {}
     template <class U> void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
         ::new (static_cast<void*>(p)) U;
     }
@@ -92,11 +96,11 @@ struct LeanLevel {
 };
 
 struct LeanHierarchy {
-    std::vector<std::uint32_t> baseFan;      // fan(v) of the base vertices
-    std::vector<std::uint8_t> baseBoundary;  // sides(e) == 1, base edges
-    std::vector<std::uint32_t> vertexCounts; // V_j for j = 0..depth
-    std::vector<std::uint32_t> edgeCounts;   // E_j for j = 0..depth - 1 (and depth when it fits)
-    std::vector<LeanLevel> levels;           // levels[j] is K^j (callers may release old ones)
+    format::Vector<std::uint32_t> baseFan;      // fan(v) of the base vertices
+    format::Vector<std::uint8_t> baseBoundary;  // sides(e) == 1, base edges
+    format::Vector<std::uint32_t> vertexCounts; // V_j for j = 0..depth
+    format::Vector<std::uint32_t> edgeCounts;   // E_j for j = 0..depth - 1 (and depth when it fits)
+    format::Vector<LeanLevel> levels;           // levels[j] is K^j (callers may release old ones)
 
     // sides(e) == 1 of edge e of K^j. Halves 2e, 2e+1 have their parent's sides and the inner
     // edges of a face have 2 (§9), so the answer is the base edge's, found in ≤ j steps.
@@ -118,8 +122,8 @@ struct LeanHierarchy {
 
 // Validates K⁰ exactly like buildSubdivisionHierarchy (same failures) and builds level 0 and
 // the counts up to `levels`.
-format::Status buildLeanHierarchy(const std::vector<Face>& baseFaces, std::uint32_t baseVertexCount,
-                                  int levels, std::uint64_t maxFaces, LeanHierarchy& out);
+format::Status buildLeanHierarchy(std::span<const Face> baseFaces, std::uint32_t baseVertexCount, int levels,
+                                  std::uint64_t maxFaces, LeanHierarchy& out);
 // Appends K^{J+1}'s tables, from K^J's (which must still be held).
 void refineLeanLevel(LeanHierarchy& h);
 // K^{j+1}'s faces in §9 order, from K^j's tables: children 4t..4t+3 of face t.

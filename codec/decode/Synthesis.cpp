@@ -71,7 +71,7 @@ double waveletMaxNorm(const LiftingWeights& alpha) {
 }
 
 void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wavelet,
-                         const std::vector<SparseCoefficient>& w, LiftingWeightCache& weights,
+                         const format::Vector<SparseCoefficient>& w, LiftingWeightCache& weights,
                          Buffer<Vec3d>& c) {
     const LeanLevel& l = h.levels[level];
     const std::uint32_t E = std::uint32_t(l.edges.size()), V = l.vertexCount;

@@ -71,7 +71,7 @@ class LiftingWeightCache {
 // coefficients sorted by edge, each edge at most once; the others are 0. c must have room
 // (capacity) for V_{level+1} positions; it is resized to that.
 void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wavelet,
-                         const std::vector<SparseCoefficient>& w, LiftingWeightCache& weights,
+                         const format::Vector<SparseCoefficient>& w, LiftingWeightCache& weights,
                          Buffer<Vec3d>& c);
 
 } // namespace mrmesh::decode

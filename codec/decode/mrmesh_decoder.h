@@ -54,9 +54,9 @@ typedef enum mrm_result {
 /* A static name for a result ("MRM_ERROR_CHECKSUM"); "unknown" for values not listed. */
 const char* mrm_result_name(int result);
 
-/* Allocation hook. allocate returns NULL on failure; deallocate receives what allocate
-   returned with the same size. Both are called only from calls on the decoder they belong
-   to, on the calling thread. */
+/* Allocation hook. allocate returns NULL on failure, else memory aligned for any type
+   (like malloc); deallocate receives what allocate returned with the same size. Both are
+   called only from calls on the decoder they belong to, on the calling thread. */
 typedef struct mrm_allocator {
     void* (*allocate)(void* user, size_t size);
     void (*deallocate)(void* user, void* pointer, size_t size);
@@ -160,8 +160,7 @@ typedef struct mrm_mesh_info {
    (replacing the previous one only on success). Fails with MRM_ERROR_BAD_REQUEST when no
    reached checkpoint fits the request, MRM_ERROR_LIMIT beyond max_faces,
    MRM_ERROR_OUT_OF_MEMORY beyond the memory limit. The output is crack-free; the adaptive
-   mesh is exactly the decoded surface (spec §11). Moving between checkpoints reuses the
-   previous decode: only the coefficients that differ are applied or removed. */
+   mesh is exactly the decoded surface (spec §11). */
 mrm_result mrm_decoder_decode(mrm_decoder* decoder, const mrm_lod_request* request, mrm_mesh_info* out);
 
 /* The decoded mesh into caller buffers; capacity counts elements (floats, indices). Positions
@@ -179,12 +178,13 @@ mrm_result mrm_decoder_write_indices(const mrm_decoder* decoder, uint32_t* out, 
    checkpoint's (its sizes in *out), and for each of its vertices the decoder also holds where
    the coarse level's surface passes at the same parameter point (the coarse surface is
    piecewise linear over the same hierarchy, so this is exact). Replaces the decoded mesh. */
-mrm_result mrm_decoder_decode_morph(mrm_decoder* decoder, uint32_t coarse_checkpoint, uint32_t fine_checkpoint,
-                                    mrm_mesh_info* out);
+mrm_result mrm_decoder_decode_morph(mrm_decoder* decoder, uint32_t coarse_checkpoint,
+                                    uint32_t fine_checkpoint, mrm_mesh_info* out);
 /* Positions (1 − t)·coarse + t·fine, 0 ≤ t ≤ 1: t = 0 is exactly the coarse surface, t = 1
    the fine one, so a renderer can switch meshes at t = 0 without popping. Needs a preceding
    mrm_decoder_decode_morph. Indices and normals come from the write calls above. */
-mrm_result mrm_decoder_write_morph_positions(const mrm_decoder* decoder, float t, float* out, size_t capacity);
+mrm_result mrm_decoder_write_morph_positions(const mrm_decoder* decoder, float t, float* out,
+                                             size_t capacity);
 
 #ifdef __cplusplus
 }

@@ -49,8 +49,8 @@ MrmFile octahedronFile() {
     auto seg = [](std::uint8_t level, std::vector<std::uint32_t> edges, std::vector<QuantizedVec> values) {
         Segment s;
         s.level = level;
-        s.edges = std::move(edges);
-        s.values = std::move(values);
+        s.edges.assign(edges.begin(), edges.end());
+        s.values.assign(values.begin(), values.end());
         return s;
     };
     f.segments.push_back(seg(0, {0, 3, 5, 11}, {{1, -2, 3}, {0, 0, 7}, {-64, 65, 0}, {1000, -1000, 1}}));

@@ -52,8 +52,8 @@ format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
     head.baseStep = c.step;
     head.levelStep.assign(J, c.step);
     file.name = description.name;
-    file.base.faces = h.levels[0].faces;
-    file.base.positions = c.baseQ;
+    file.base.faces.assign(h.levels[0].faces.begin(), h.levels[0].faces.end());
+    file.base.positions.assign(c.baseQ.begin(), c.baseQ.end());
 
     std::vector<std::vector<KeptCoefficient>> byLevel(J);
     for (const KeptCoefficient& k : c.kept) byLevel[k.level].push_back(k);
@@ -83,7 +83,7 @@ format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
 
     const double margin = binary32Margin(description.boxMin, description.boxMax);
     std::vector<KeptCoefficient> prefix;
-    std::vector<std::vector<std::uint8_t>> nonzero; // levels up to the deepest with a coefficient
+    decode::CoefficientFlags nonzero; // levels up to the deepest with a coefficient
     for (std::size_t k = 0; k <= file.segments.size(); ++k) {
         format::Checkpoint cp;
         if (k > 0) {
