@@ -14,4 +14,4 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMESH_SANITIZE=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow  # "slow": statistics-heavy tests, run in Release only
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|js"  # "slow": statistics-heavy tests; "js": node's clients, not our code; Release only

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package that mrmesh's build and tests need.
-# Idempotent: runs `apt-get update` only when a package is missing.
+# Installs every Debian 12 package that mrmesh's build and tests need, then the JS clients'
+# npm packages (tests/js, pinned by its package-lock.json) when node and npm are there.
+# Idempotent: runs `apt-get update` only when a package is missing, `npm ci` only when
+# tests/js/node_modules does not match the lock.
 set -euo pipefail
 
 packages=(
@@ -13,6 +15,7 @@ packages=(
   libcli11-dev
   doctest-dev
   clang libclang-rt-14-dev
+  chromium
 )
 
 missing=()
@@ -31,4 +34,21 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present" >&2
+fi
+
+# The glTF clients' tests (tests/test_js_clients.cpp) skip without node or these packages.
+js_dir="$(cd "$(dirname "$0")/.." && pwd)/tests/js"
+if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
+  # npm ci writes node_modules/.package-lock.json; a copy of the lock beside it says that
+  # node_modules was installed from this very lock.
+  stamp="$js_dir/node_modules/.mrmesh-lock-installed"
+  if [ -f "$stamp" ] && cmp -s "$stamp" "$js_dir/package-lock.json"; then
+    echo "setup: tests/js node_modules up to date" >&2
+  else
+    echo "setup: npm ci in tests/js" >&2
+    (cd "$js_dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+    cp "$js_dir/package-lock.json" "$stamp"
+  fi
+else
+  echo "setup: node or npm not found; the JS client tests (tests/js) will be skipped" >&2
 fi

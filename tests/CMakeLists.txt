@@ -14,6 +14,14 @@ target_compile_definitions(mrmesh_tests PRIVATE
   MRMESH_CLI_PATH="$<TARGET_FILE:mrmesh>")
 # The format tests check kFormatVersion against the "Format version:" line of the spec.
 target_compile_definitions(mrmesh_tests PRIVATE MRMESH_SPEC_DIR="${PROJECT_SOURCE_DIR}/spec")
+# The JS clients' tests (test_js_clients.cpp, label "js") run node on tests/js and Debian's
+# chromium; an empty path makes them skip.
+find_program(MRMESH_NODE node)
+find_program(MRMESH_CHROMIUM NAMES chromium chromium-browser)
+target_compile_definitions(mrmesh_tests PRIVATE
+  MRMESH_NODE_PATH="$<$<BOOL:${MRMESH_NODE}>:${MRMESH_NODE}>"
+  MRMESH_CHROMIUM_PATH="$<$<BOOL:${MRMESH_CHROMIUM}>:${MRMESH_CHROMIUM}>"
+  MRMESH_JS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/js")
 add_dependencies(mrmesh_tests mrmesh)
 doctest_discover_tests(mrmesh_tests
   ADD_LABELS 1

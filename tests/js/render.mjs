@@ -1,12 +1,13 @@
 // Renders glTF/GLB files with three.js in headless Chromium and counts the model's pixels.
-//   node render.mjs --box L,R,B,T,NEAR,FAR --size W,H [--background R,G,B] [--out-dir DIR] FILE...
+//   node render.mjs --box L,R,B,T,NEAR,FAR --size W,H [--background R,G,B] [--out-dir DIR]
+//                  [--chromium PATH] FILE...
 // The camera is orthographic, at the origin, looking down -z: x in [L,R] and y in [B,T] fill the
 // W x H image, z in [-FAR,-NEAR] is visible (three.js's OrthographicCamera). Every level of each
 // file is rendered alone: the default scene (node 0), then each node that node 0's MSFT_lod lists.
 // Prints {"webgl", "three", "chromium", "files": [{"file", "levels": [{"node", "name",
 // "triangles", "sceneNodes", "pixels", "bbox", "channelRange"}]}]}; pixels counts the screenshot's
 // pixels that differ from the background colour. --out-dir keeps the screenshots (FILE-level.png).
-// Chromium is Debian's /usr/bin/chromium (or $MRMESH_CHROMIUM); playwright never downloads one.
+// Chromium is --chromium PATH, else Debian's /usr/bin/chromium; playwright never downloads one.
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -18,7 +19,7 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 
 function usage(msg) {
   console.error(`render.mjs: ${msg}\nusage: node render.mjs --box L,R,B,T,NEAR,FAR --size W,H ` +
-                '[--background R,G,B] [--out-dir DIR] FILE...');
+                '[--background R,G,B] [--out-dir DIR] [--chromium PATH] FILE...');
   process.exit(2);
 }
 
@@ -27,13 +28,14 @@ const numbers = (s, n, what) => {
   if (v.length !== n || v.some((x) => !Number.isFinite(x))) usage(`${what} needs ${n} numbers`);
   return v;
 };
-const opts = { background: [51, 102, 204], files: [] };
+const opts = { background: [51, 102, 204], chromium: '/usr/bin/chromium', files: [] };
 for (let a = process.argv.slice(2); a.length;) {
   const k = a.shift();
   if (k === '--box') opts.box = numbers(a.shift(), 6, '--box');
   else if (k === '--size') opts.size = numbers(a.shift(), 2, '--size');
   else if (k === '--background') opts.background = numbers(a.shift(), 3, '--background');
   else if (k === '--out-dir') opts.outDir = a.shift();
+  else if (k === '--chromium') opts.chromium = a.shift();
   else if (k.startsWith('--')) usage(`unknown option ${k}`);
   else opts.files.push(k);
 }
@@ -74,7 +76,7 @@ let context;
 const result = { files: [] };
 try {
   context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: process.env.MRMESH_CHROMIUM || '/usr/bin/chromium',
+    executablePath: opts.chromium,
     headless: true, args, viewport: { width, height }, deviceScaleFactor: 1,
   });
   result.chromium = context.browser()?.version() ?? '';
@@ -82,6 +84,7 @@ try {
   const logs = [];
   page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
   page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  page.on('response', (r) => { if (r.status() >= 400) logs.push(`error: HTTP ${r.status()} for ${r.url()}`); });
   await page.goto(`${origin}/page/index.html`);
   await page.waitForFunction(() => window.mrmeshReady === true, null, { timeout: 20000 })
     .catch((e) => { throw new Error(`page did not start: ${e.message}\n${logs.join('\n')}`); });
