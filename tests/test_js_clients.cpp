@@ -33,7 +33,8 @@ namespace {
 // substituted. levels, finest first as the file's levels are (node 0, then its MSFT_lod ids),
 // gives for each level the decode options that give the same geometry for the reference, or
 // {"{input}"} when the reference is data/spot.obj itself. With --draco the reference is decoded
-// to .drc (the same quantization) and converted to OBJ.
+// to .drc (the same quantization) and converted to OBJ. Options that leave the geometry alone
+// need none for the reference, e.g. {"uv.glb", {"decode", "{mrm}", "{out}", "--uv", "param"}, {{}}}.
 struct ClientCase {
     std::string file;
     std::vector<std::string> args;
@@ -52,6 +53,11 @@ const std::vector<ClientCase> kCases = {
      {"export", "{mrm}", "{out}", "--lods", "6%,2.5%,1%"},
      {{"--tolerance", "1%"}, {"--tolerance", "2.5%"}, {"--tolerance", "6%"}}},
     {"lod_draco.glb",
+     {"export", "{mrm}", "{out}", "--lods", "6%,2.5%,1%", "--draco"},
+     {{"--tolerance", "1%", "--draco"},
+      {"--tolerance", "2.5%", "--draco"},
+      {"--tolerance", "6%", "--draco"}}},
+    {"lod_draco.gltf",
      {"export", "{mrm}", "{out}", "--lods", "6%,2.5%,1%", "--draco"},
      {{"--tolerance", "1%", "--draco"},
       {"--tolerance", "2.5%", "--draco"},
@@ -352,14 +358,15 @@ TEST_CASE("threeJsRendersEveryLevelOfEveryExportWithTheSilhouetteOfTheDecodedMes
 
     // The band. With antialiasing off a GPU covers a pixel when its centre is inside a triangle,
     // as the rasteriser above does; the two can disagree only at pixels whose centre lies within
-    // the GPU's errors of the silhouette: vertex snapping to SwiftShader's subpixel grid (1/16
-    // pixel, so at most 1/32 pixel per coordinate, under 0.045 pixel of edge), its float32
-    // transform of float32 positions (~1e-4 pixel here) and fill-rule ties. delta = 1/8 pixel
-    // is nearly three times that. The count must lie between the pixels whose 9 samples (the
-    // centre and 8 points at delta around it) are all covered and those with any covered: a
-    // band about 2 * delta * perimeter wide (~0.5% of the model here), computed from the
-    // geometry of each level. The box of the model's pixels must match within a pixel, which
-    // a count alone would not check (a model drawn shifted has the same count).
+    // the GPU's errors of the silhouette: vertex snapping to its subpixel grid (SUBPIXEL_BITS, 4
+    // for SwiftShader: 1/16 pixel, so at most 1/32 pixel per coordinate, under 0.045 pixel of
+    // edge), its float32 transform of float32 positions (~1e-4 pixel here) and fill-rule ties.
+    // delta = 1/8 pixel is nearly three times that. The count must lie between the pixels whose 9
+    // samples (the centre and 8 points at delta around it) are all covered and those with any
+    // covered: a band about 2 * delta * perimeter wide (~0.25% of the model here), computed from
+    // the geometry of each level. The box of the model's pixels must match within a pixel, which a
+    // count alone would not check (a model drawn shifted has the same count).
+    REQUIRE(report["subpixelBits"].get<int>() >= 4);
     const double delta = 0.125;
     std::map<std::string, std::vector<LevelInfo>> levels;
     for (std::size_t f = 0; f < kCases.size(); ++f) {

@@ -4,7 +4,7 @@
 // The camera is orthographic, at the origin, looking down -z: x in [L,R] and y in [B,T] fill the
 // W x H image, z in [-FAR,-NEAR] is visible (three.js's OrthographicCamera). Every level of each
 // file is rendered alone: the default scene (node 0), then each node that node 0's MSFT_lod lists.
-// Prints {"webgl", "three", "chromium", "files": [{"file", "levels": [{"node", "name",
+// Prints {"webgl", "three", "subpixelBits", "chromium", "files": [{"file", "levels": [{"node", "name",
 // "triangles", "sceneNodes", "pixels", "bbox", "channelRange"}]}]}; pixels counts the screenshot's
 // pixels that differ from the background colour. --out-dir keeps the screenshots (FILE-level.png).
 // Chromium is --chromium PATH, else Debian's /usr/bin/chromium; playwright never downloads one.

@@ -20,7 +20,8 @@ function setup({ width, height, box, background: bg }) {
   camera = new THREE.OrthographicCamera(left, right, top, bottom, near, far); // at the origin, looking down -z
   const gl = renderer.getContext();
   const info = gl.getExtension('WEBGL_debug_renderer_info');
-  return { webgl: gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER), three: THREE.REVISION };
+  return { webgl: gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER), three: THREE.REVISION,
+           subpixelBits: gl.getParameter(gl.SUBPIXEL_BITS) };
 }
 
 function triangleCount(object) {
