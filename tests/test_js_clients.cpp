@@ -13,9 +13,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -67,17 +70,52 @@ const std::vector<ClientCase> kCases = {
 
 // Validator issues below error level that are expected, each with why it is no fault of mrmesh.
 // Warnings: none are expected, and any warning fails the test until it is listed here with a
-// justification. Infos (severity 2) are allowed only as listed too.
+// justification. Infos (severity 2) are allowed only as explainedInfo() says, object by object.
 const std::set<std::string> kAllowedWarnings = {};
-const std::set<std::string> kAllowedInfos = {
-    // The validator knows neither KHR_draco_mesh_compression nor MSFT_lod, so it says it cannot
-    // check them (three.js decodes both in the render test below).
-    "UNSUPPORTED_EXTENSION",
-    // The coarser MSFT_lod nodes are reached only through node 0's MSFT_lod ids, and a Draco
-    // primitive's compressed bufferView only through its extension; the validator, ignoring the
-    // extensions, sees them as unused.
-    "UNUSED_OBJECT",
-};
+
+// The JSON of a .gltf, or of a .glb's first chunk.
+json gltfJson(const fs::path& p) {
+    if (p.extension() != ".glb") return readJsonFile(p);
+    std::ifstream f(p, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    REQUIRE(bytes.size() >= 20);
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    REQUIRE(bytes.size() >= 20 + std::size_t(length));
+    return json::parse(bytes.substr(20, length));
+}
+
+// Whether an info of the validator is one that mrmesh's output is expected to give.
+bool explainedInfo(const json& issue, const json& gltf) {
+    std::string code = issue["code"].get<std::string>(), pointer = issue["pointer"].get<std::string>();
+    std::string message = issue["message"].get<std::string>();
+    if (code == "UNSUPPORTED_EXTENSION") {
+        // The validator knows neither KHR_draco_mesh_compression nor MSFT_lod, so it says it
+        // cannot check them (three.js decodes both in the render test below).
+        return message.find("'KHR_draco_mesh_compression'") != std::string::npos ||
+               message.find("'MSFT_lod'") != std::string::npos;
+    }
+    if (code != "UNUSED_OBJECT") return false;
+    // The coarser MSFT_lod nodes are reached only through node 0's MSFT_lod ids.
+    for (const json& id : gltf["nodes"][0]
+                              .value("extensions", json::object())
+                              .value("MSFT_lod", json::object())
+                              .value("ids", json::array()))
+        if (pointer == "/nodes/" + std::to_string(id.get<int>())) return true;
+    // A Draco primitive's compressed bufferView is reached only through its extension.
+    for (const json& mesh : gltf.value("meshes", json::array()))
+        for (const json& prim : mesh["primitives"]) {
+            const json ext = prim.value("extensions", json::object());
+            if (ext.contains("KHR_draco_mesh_compression") &&
+                pointer == "/bufferViews/" +
+                               std::to_string(ext["KHR_draco_mesh_compression"]["bufferView"].get<int>()))
+                return true;
+        }
+    // --uv param writes TEXCOORD_0 for a texture that the user bakes onto the atlas; mrmesh
+    // writes no material that samples it.
+    const std::string uv = "/attributes/TEXCOORD_0";
+    return pointer.size() > uv.size() && pointer.compare(pointer.size() - uv.size(), uv.size(), uv) == 0;
+}
 
 std::string nodePath() {
     return MRMESH_NODE_PATH;
@@ -312,6 +350,7 @@ TEST_CASE("gltfValidatorReportsNoErrorOnEveryGltfAndGlbThatMrmeshWrites" * docte
     REQUIRE(report["files"].size() == kCases.size());
     for (const json& f : report["files"]) {
         INFO(f["file"].get<std::string>() << ": " << f["issues"].dump());
+        json gltf = gltfJson(f["file"].get<std::string>());
         CHECK(f["errors"].get<int>() == 0);
         CHECK(f["hints"].get<int>() == 0);
         for (const json& issue : f["issues"]) {
@@ -319,7 +358,7 @@ TEST_CASE("gltfValidatorReportsNoErrorOnEveryGltfAndGlbThatMrmeshWrites" * docte
             int severity = issue["severity"].get<int>();
             INFO(code << " at " << issue["pointer"].get<std::string>() << ": " << issue["message"]);
             if (severity == 1) CHECK(kAllowedWarnings.count(code) == 1);
-            if (severity == 2) CHECK(kAllowedInfos.count(code) == 1);
+            if (severity == 2) CHECK(explainedInfo(issue, gltf));
         }
     }
 }
