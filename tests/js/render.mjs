@@ -74,6 +74,13 @@ const args = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-backgrou
               '--use-angle=swiftshader', '--enable-unsafe-swiftshader'];
 let context;
 const result = { files: [] };
+// A hung page (say a loader that never settles) must not hold the test until ctest's timeout.
+const watchdog = setTimeout(async () => {
+  console.error('render.mjs: gave up after 100 s');
+  await context?.close().catch(() => {});
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+  process.exit(3);
+}, 100000);
 try {
   context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: opts.chromium,
@@ -110,6 +117,7 @@ try {
   }
   if (logs.some((l) => l.startsWith('error') || l.startsWith('pageerror'))) result.log = logs;
 } finally {
+  clearTimeout(watchdog);
   await context?.close();
   server.close();
   fs.rmSync(userDataDir, { recursive: true, force: true });
