@@ -7,7 +7,8 @@
 //   const mesh = decoder.decode({ mode: 'checkpoint', checkpoint: 3 });
 //   decoder.destroy();
 //
-// Failures of the C API are thrown as MrmeshError, which carries the result's name
+// A damaged stream's error is sticky: once feed() or finish() threw it, every later call
+// throws it again. Failures of the C API are thrown as MrmeshError, which carries the result's name
 // (error.result, e.g. "MRM_ERROR_CHECKSUM"), its value (error.code) and the decoder's message.
 // Struct offsets below are those of wasm32; web/wasm/abi_check.c asserts them at build time.
 
@@ -65,6 +66,7 @@ export class MrmeshDecoder {
     this.decoder = 0;
     this.input = 0; // heap buffer for feed(), grown as needed
     this.inputCapacity = 0;
+    this.streamError = null; // the sticky error of a damaged stream, once feed() or finish() threw
     this.scratch = module._malloc(SCRATCH_BYTES);
     if (!this.scratch) throw new MrmeshError(-7, 'MRM_ERROR_OUT_OF_MEMORY', 'no memory for the decoder');
     const m = this.m;
@@ -108,6 +110,17 @@ export class MrmeshDecoder {
 
   live() {
     if (!this.decoder) throw new MrmeshError(-9, 'MRM_ERROR_BAD_ARGUMENT', 'the decoder was destroyed');
+    // The C API answers MRM_NEED_MORE_DATA to queries on a damaged stream; say why instead.
+    if (this.streamError) throw this.streamError;
+  }
+
+  failStream(result) {
+    try {
+      this.fail(result);
+    } catch (error) {
+      this.streamError = error;
+      throw error;
+    }
   }
 
   // Appends bytes of the stream (a Uint8Array, ArrayBuffer or typed-array view). Returns true
@@ -133,7 +146,7 @@ export class MrmeshDecoder {
     const result = m._mrm_decoder_feed(this.decoder, this.input, data.length);
     if (result === RESULT_OK) return true;
     if (result === RESULT_NEED_MORE_DATA) return false;
-    this.fail(result);
+    this.failStream(result);
   }
 
   // Says the stream ended. Returns true, or false when it ended before the checkpoint table
@@ -143,7 +156,7 @@ export class MrmeshDecoder {
     const result = this.m._mrm_decoder_finish(this.decoder);
     if (result === RESULT_OK) return true;
     if (result === RESULT_NEED_MORE_DATA) return false;
-    this.fail(result);
+    this.failStream(result);
   }
 
   // What the file holds (mrm_file_info, camel-cased), or null before the checkpoint table is in.

@@ -152,7 +152,16 @@ test('errors are thrown as MrmeshError with the result name and the decoder mess
   const corrupt = Uint8Array.from(sample.bytes);
   corrupt[sample.info.checkpoints[1].bytes - 10] ^= 0x01; // inside the first segment
   const second = new MrmeshDecoder(module);
-  assert.throws(() => second.feed(corrupt), (e) => e instanceof MrmeshError && e.result === 'MRM_ERROR_CHECKSUM');
+  const head = sample.info.checkpoints[0].bytes;
+  assert.equal(second.feed(corrupt.subarray(0, head)), true);
+  assert.equal(second.fileInfo().reachedCheckpoint, 0);
+  const checksum = (e) => e instanceof MrmeshError && e.result === 'MRM_ERROR_CHECKSUM';
+  assert.throws(() => second.feed(corrupt.subarray(head)), checksum);
+  // Sticky in the wrapper too: every later call gives the same error.
+  assert.throws(() => second.fileInfo(), checksum);
+  assert.throws(() => second.checkpoint(0), checksum);
+  assert.throws(() => second.decode({ mode: 'checkpoint', checkpoint: 0 }), checksum);
+  assert.throws(() => second.finish(), checksum);
   second.destroy();
 });
 
