@@ -37,7 +37,7 @@ namespace {
 // gives for each level the decode options that give the same geometry for the reference, or
 // {"{input}"} when the reference is data/spot.obj itself. With --draco the reference is decoded
 // to .drc (the same quantization) and converted to OBJ. Options that leave the geometry alone
-// need none for the reference, e.g. {"uv.glb", {"decode", "{mrm}", "{out}", "--uv", "param"}, {{}}}.
+// need none for the reference (--uv param).
 struct ClientCase {
     std::string file;
     std::vector<std::string> args;
@@ -66,6 +66,16 @@ const std::vector<ClientCase> kCases = {
       {"--tolerance", "2.5%", "--draco"},
       {"--tolerance", "6%", "--draco"}}},
     {"convert.glb", {"convert", "{obj}", "{out}"}, {{"{input}"}}},
+    {"uv.glb", {"decode", "{mrm}", "{out}", "--uv", "param"}, {{}}},
+    {"uv_draco.gltf", {"decode", "{mrm}", "{out}", "--uv", "param", "--draco"}, {{"--draco"}}},
+    {"lod_uv.glb",
+     {"export", "{mrm}", "{out}", "--lods", "6%,2.5%,1%", "--uv", "param"},
+     {{"--tolerance", "1%"}, {"--tolerance", "2.5%"}, {"--tolerance", "6%"}}},
+    {"lod_uv_draco.glb",
+     {"export", "{mrm}", "{out}", "--lods", "6%,2.5%,1%", "--uv", "param", "--draco"},
+     {{"--tolerance", "1%", "--draco"},
+      {"--tolerance", "2.5%", "--draco"},
+      {"--tolerance", "6%", "--draco"}}},
 };
 
 // Validator issues below error level that are expected, each with why it is no fault of mrmesh.
