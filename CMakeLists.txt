@@ -11,6 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MRMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRMESH_FUZZ "Build fuzz/ as libFuzzer binaries (clang; build target mrmesh_fuzz_all)" OFF)
 set(MRMESH_SHARED_MESHES "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder of real test meshes (tests skip when it is absent)")
 
@@ -43,6 +44,7 @@ add_subdirectory(measure)
 
 add_subdirectory(cli)
 add_subdirectory(bench)
+add_subdirectory(fuzz) # after the libraries it instruments
 
 if(BUILD_TESTING)
   find_package(doctest REQUIRED)
