@@ -3,7 +3,9 @@
 // chooses. The input is 4 control bytes followed by the .mrm stream:
 //   byte 0: bits 0-1 the LodMode, bit 2 set = uniform (not adaptive) output, bit 3 set =
 //           keep the stream's CRCs (clear: fuzz/RepairCrc.h recomputes them, so mutations
-//           reach the decoder; the header target covers checksum failures)
+//           reach the decoder; the header target covers checksum failures), bit 4 set =
+//           BASE and SEGM contents are uncompressed (fuzz/RawContents.h compresses them and
+//           fixes lengths, CRCs and the CKPT offsets)
 //   byte 1: the level (byte % 17 - 1, so -1 and 16 are out of range) and the tolerance's
 //           checkpoint (byte % checkpoints): its stored bound, scaled by byte 2 / 128
 //   bytes 2-3: the face budget, shifted left by byte 1 / 16
@@ -13,6 +15,7 @@
 #include "codec/decode/Decoder.h"
 #include "format/MrmReader.h"
 #include "fuzz/MrmChecks.h"
+#include "fuzz/RawContents.h"
 #include "fuzz/RepairCrc.h"
 
 #include <cstdint>
@@ -40,7 +43,9 @@ decode::LodRequest requestFrom(const std::uint8_t* c, const format::MrmFile& fil
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < kControlBytes) return 0;
     const std::uint8_t* control = data;
-    std::vector<std::uint8_t> stream(data + kControlBytes, data + size);
+    std::vector<std::uint8_t> stream =
+        (control[0] & 16) != 0 ? fuzz::compressContents(data + kControlBytes, size - kControlBytes)
+                               : std::vector<std::uint8_t>(data + kControlBytes, data + size);
     if ((control[0] & 8) == 0) fuzz::repairChunkCrcs(stream);
     size = stream.size();
 

@@ -2,7 +2,8 @@
 # Regenerates the seed corpus fuzz/corpus/<target>/ from real files: the sample meshes of
 # data/ (and a coarse level of detail of spot, decoded from its encoding) converted to every
 # format the CLI writes, STL written here, .mrm encodings at a few tolerances with their
-# checkpoint prefixes and a cut-off chunk, small licence-compatible files of the shared mesh
+# checkpoint prefixes and a cut-off chunk (for the decoder also with BASE and SEGM contents
+# decompressed, needing zstd), small licence-compatible files of the shared mesh
 # folder when it is present (fuzz/README.md lists them and their licences), and a few
 # hand-written files for syntax the writers never produce (ASCII and big-endian PLY, OFF
 # comments and colours, OBJ relative indices and polygons, ASCII STL).
@@ -115,6 +116,27 @@ for f in "$corpus"/mrm_header/*.mrm; do
   printf '\x02\x02\x80\x00' | cat - "$f" >"$corpus/mrm_decode/$name.tolerance"
   printf '\x03\x00\xf4\x01' | cat - "$f" >"$corpus/mrm_decode/$name.faces500"
   printf '\x04\x00\x00\x00' | cat - "$f" >"$corpus/mrm_decode/$name.uniform"
+done
+# Structure-aware seeds (control bit 4): BASE and SEGM contents decompressed, which the target
+# compresses again (fuzz/RawContents.h).
+for f in "$corpus"/mrm_header/*.mrm; do
+  name=$(basename "$f" .mrm)
+  python3 - "$f" "$corpus/mrm_decode/$name.raw" <<'PY'
+import struct, subprocess, sys
+data = open(sys.argv[1], "rb").read()
+out, pos = bytearray(b"\x10\x00\x00\x00" + data[:12]), 12
+while pos + 12 <= len(data):
+    kind, n = data[pos:pos + 4], struct.unpack("<I", data[pos + 4:pos + 8])[0]
+    if pos + 12 + n > len(data): break
+    payload = data[pos + 8:pos + 8 + n]
+    unzstd = lambda b: subprocess.run(["zstd", "-dcq"], input=b, capture_output=True, check=True).stdout
+    if kind == b"BASE": payload = unzstd(payload)
+    if kind == b"SEGM" and n > 5: payload = payload[:5] + unzstd(payload[5:])
+    out += kind + struct.pack("<I", len(payload)) + payload + b"\0\0\0\0"  # CRC: the target rewrites it
+    pos += 12 + n
+out += data[pos:]
+open(sys.argv[2], "wb").write(out)
+PY
 done
 
 # ---- the shared meshes: small files whose licence allows copying (fuzz/README.md) ----
