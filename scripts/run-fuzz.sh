@@ -50,7 +50,7 @@ for t in "${targets[@]}"; do
   if "$build/fuzz/fuzz_$t" "${args[@]}" "$corpus" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || true)
     last=$(grep -E '^#[0-9]+' "$log" | tail -1)
-    stats=$(echo "${last#*DONE}") # cov (edges), ft (features), corpus size, exec/s, rss
+    stats=$(echo ${last#*DONE}) # unquoted: drops the padding; cov (edges), ft (features), corpus, exec/s, rss
     echo "run-fuzz: $t: ${runs:-?} runs in ${seconds} s, clean ($stats)" >&2
   else
     echo "run-fuzz: $t FAILED; log $log, input in $build/artifacts/$t/:" >&2
