@@ -1,6 +1,8 @@
 #include "format/ByteIO.h"
 
-#include <bit>
+#include <cstring>
+
+#include <cstring>
 
 namespace mrmesh::format {
 
@@ -14,7 +16,11 @@ void ByteWriter::u64(std::uint64_t v) {
     for (int i = 0; i < 8; ++i) out_.push_back(std::uint8_t(v >> (8 * i)));
 }
 void ByteWriter::f64(double v) {
-    u64(std::bit_cast<std::uint64_t>(v));
+    // memcpy, not std::bit_cast: the same bits, and the libc++ of Debian's emscripten (13)
+    // has no bit_cast.
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    u64(bits);
 }
 void ByteWriter::bytes(const std::uint8_t* data, std::size_t size) {
     if (size != 0) out_.insert(out_.end(), data, data + size);
@@ -54,7 +60,7 @@ bool ByteReader::u64(std::uint64_t& v) {
 bool ByteReader::f64(double& v) {
     std::uint64_t bits;
     if (!fixed(bits)) return false;
-    v = std::bit_cast<double>(bits);
+    std::memcpy(&v, &bits, sizeof v);
     return true;
 }
 

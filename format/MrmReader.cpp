@@ -590,6 +590,9 @@ const MrmFile& MrmStreamReader::file() const {
 std::uint64_t MrmStreamReader::bytesReceived() const {
     return state_->received;
 }
+const Status& MrmStreamReader::status() const {
+    return state_->status;
+}
 bool MrmStreamReader::tableReady() const {
     return state_->status.ok() &&
            state_->file.checkpoints.size() == std::size_t(state_->file.header.segmentCount) + 1 &&

@@ -44,7 +44,8 @@ class MrmStreamReader {
     Status finish();
     const MrmFile& file() const;
     std::uint64_t bytesReceived() const;
-    bool tableReady() const; // HEAD, BASE and CKPT are read: the checkpoint table is known
+    bool tableReady() const;      // HEAD, BASE and CKPT are read: the checkpoint table is known
+    const Status& status() const; // the sticky error, or Ok
 
   private:
     struct State;

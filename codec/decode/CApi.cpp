@@ -7,6 +7,7 @@
 #include "format/Allocation.h"
 #include "format/MrmReader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <new>
@@ -111,8 +112,16 @@ mrm_result fromStatus(DecoderState& st, const Status& s, const Refusals& refusal
     return resultOf(s, refusals.happened());
 }
 
-bool tableReady(const DecoderState& st) {
-    return st.reader.tableReady();
+// Queries need the checkpoint table; after a stream error they repeat that error.
+mrm_result needTable(DecoderState& st) {
+    const Status& s = st.reader.status();
+    if (!s.ok()) {
+        st.message = s.message;
+        return resultOf(s, false);
+    }
+    if (st.reader.tableReady()) return MRM_OK;
+    st.message = "the checkpoint table has not arrived";
+    return MRM_NEED_MORE_DATA;
 }
 
 template <class F>
@@ -185,10 +194,14 @@ mrm_result mrm_decoder_create(const mrm_decoder_options* options, mrm_decoder** 
     }
     try {
         AllocationScope scope(&d->hook);
+        // max_faces limits what a decode builds, not what the stream may hold: a renderer that
+        // caps it still gets every checkpoint within the cap. The reader keeps the format's own
+        // bound (its memory is the data's, under the memory limit).
+        const std::uint64_t maxFaces = o.max_faces ? o.max_faces : kDefaultMaxFaces;
         mrmesh::format::ReadOptions read;
-        read.maxFaces = o.max_faces ? o.max_faces : kDefaultMaxFaces;
+        read.maxFaces = std::max(maxFaces, kDefaultMaxFaces);
         d->state = std::make_unique<DecoderState>(read);
-        d->state->options.maxFaces = read.maxFaces;
+        d->state->options.maxFaces = maxFaces;
     } catch (...) {
         delete d;
         return MRM_ERROR_OUT_OF_MEMORY;
@@ -221,7 +234,7 @@ mrm_result mrm_decoder_feed(mrm_decoder* decoder, const void* data, size_t size)
             st.lod = LodDecoder{};
             return fromStatus(st, s, refusals);
         }
-        return tableReady(st) ? MRM_OK : MRM_NEED_MORE_DATA;
+        return st.reader.tableReady() ? MRM_OK : MRM_NEED_MORE_DATA;
     });
 }
 
@@ -236,7 +249,7 @@ mrm_result mrm_decoder_file_info(const mrm_decoder* decoder, mrm_file_info* out)
     auto* d = const_cast<mrm_decoder*>(decoder); // guarded() sets the message only
     return guarded(d, [&](DecoderState& st) {
         if (!out) return failWith(st, MRM_ERROR_BAD_ARGUMENT, "out is NULL");
-        if (!tableReady(st)) return failWith(st, MRM_NEED_MORE_DATA, "the checkpoint table has not arrived");
+        if (mrm_result r = needTable(st); r != MRM_OK) return r;
         const mrmesh::format::MrmFile& f = st.reader.file();
         mrm_file_info info{};
         info.format_version = mrmesh::format::kFormatVersion;
@@ -264,7 +277,7 @@ mrm_result mrm_decoder_checkpoint_info(const mrm_decoder* decoder, uint32_t inde
     auto* d = const_cast<mrm_decoder*>(decoder);
     return guarded(d, [&](DecoderState& st) {
         if (!out) return failWith(st, MRM_ERROR_BAD_ARGUMENT, "out is NULL");
-        if (!tableReady(st)) return failWith(st, MRM_NEED_MORE_DATA, "the checkpoint table has not arrived");
+        if (mrm_result r = needTable(st); r != MRM_OK) return r;
         const mrmesh::format::MrmFile& f = st.reader.file();
         if (index >= f.checkpoints.size()) return failWith(st, MRM_ERROR_BAD_ARGUMENT, "no such checkpoint");
         const mrmesh::format::Checkpoint& c = f.checkpoints[index];
@@ -284,7 +297,7 @@ mrm_result mrm_decoder_checkpoint_info(const mrm_decoder* decoder, uint32_t inde
 mrm_result mrm_decoder_decode(mrm_decoder* decoder, const mrm_lod_request* request, mrm_mesh_info* out) {
     return guarded(decoder, [&](DecoderState& st) {
         if (!request) return failWith(st, MRM_ERROR_BAD_ARGUMENT, "request is NULL");
-        if (!tableReady(st)) return failWith(st, MRM_NEED_MORE_DATA, "the checkpoint table has not arrived");
+        if (mrm_result r = needTable(st); r != MRM_OK) return r;
         const mrmesh::format::MrmFile& f = st.reader.file();
         LodRequest r;
         switch (request->mode) {
@@ -345,7 +358,7 @@ mrm_result mrm_decoder_decode(mrm_decoder* decoder, const mrm_lod_request* reque
 mrm_result mrm_decoder_decode_morph(mrm_decoder* decoder, uint32_t coarse, uint32_t fine,
                                     mrm_mesh_info* out) {
     return guarded(decoder, [&](DecoderState& st) {
-        if (!tableReady(st)) return failWith(st, MRM_NEED_MORE_DATA, "the checkpoint table has not arrived");
+        if (mrm_result r = needTable(st); r != MRM_OK) return r;
         if (coarse > fine) return failWith(st, MRM_ERROR_BAD_ARGUMENT, "coarse checkpoint after fine");
         const Refusals refusals(decoder->hook);
         LodDecoder next;

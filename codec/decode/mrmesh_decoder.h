@@ -66,8 +66,8 @@ typedef struct mrm_allocator {
 typedef struct mrm_decoder_options {
     /* Largest number of bytes the decoder may hold at once (0: 1 GiB). */
     uint64_t memory_limit;
-    /* Largest K^j a decode may build, in faces (0: 2^28); a file needing more gives
-       MRM_ERROR_LIMIT. */
+    /* Largest K^j a decode may build, in faces (0: 2^28): decoding a checkpoint that needs
+       more gives MRM_ERROR_LIMIT, while the checkpoints within it stay decodable. */
     uint64_t max_faces;
     /* NULL: the C++ runtime's operator new and delete. */
     const mrm_allocator* allocator;
@@ -88,7 +88,8 @@ const char* mrm_decoder_message(const mrm_decoder* decoder);
 /* Appends bytes of the stream, in any chunking (size 0 is allowed). Returns MRM_OK once the
    checkpoint table is known, MRM_NEED_MORE_DATA before, or an error; an error is sticky (the
    stream is damaged: later feeds return it too, and nothing can be decoded). The bytes are
-   copied only when they end inside a chunk. */
+   copied only when they end inside a chunk. After an error every query and decode returns it
+   too. */
 mrm_result mrm_decoder_feed(mrm_decoder* decoder, const void* data, size_t size);
 /* Says the stream ended: MRM_NEED_MORE_DATA when it ended before the checkpoint table was
    complete, else MRM_OK (a cut inside a later chunk is fine: the checkpoints before it stay

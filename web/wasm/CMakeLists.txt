@@ -52,8 +52,7 @@ add_library(mrmesh_decode STATIC ${MRMESH_DECODE_SOURCES})
 target_include_directories(mrmesh_decode PUBLIC ${MRMESH_ROOT})
 target_link_libraries(mrmesh_decode PUBLIC zstd_decompress)
 # Spec §10 fixes the order of every rounding; a fused multiply-add would change the bits.
-target_compile_options(mrmesh_decode PRIVATE -Wall -Wextra -ffp-contract=off ${MRMESH_WASM_EH}
-  -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/libcxx_compat.h)
+target_compile_options(mrmesh_decode PRIVATE -Wall -Wextra -ffp-contract=off ${MRMESH_WASM_EH})
 
 # The C API, and the heap helpers web/mrmesh.js needs.
 set(MRMESH_EXPORTS
