@@ -7,3 +7,7 @@ target_include_directories(mrmesh_decode PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrmesh_decode PUBLIC zstd::libzstd_shared)
 # Spec §10 fixes the order of every rounding; a fused multiply-add would change the bits.
 target_compile_options(mrmesh_decode PRIVATE -ffp-contract=off)
+# What embedders link: the C API of codec/decode/mrmesh_decoder.h, in this one static library
+# whose only dependency is zstd (tests/c_api/ links a C program against nothing else).
+target_include_directories(mrmesh_decode PUBLIC ${PROJECT_SOURCE_DIR}/codec/decode)
+add_library(mrmesh::decoder ALIAS mrmesh_decode)

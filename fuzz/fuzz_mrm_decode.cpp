@@ -85,6 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         MRMESH_FUZZ_CHECK(decoder.triangleCount() <= request.faces, "Faces stays within the budget");
         break;
     case decode::LodMode::Complete:
+    case decode::LodMode::Checkpoint: // not chosen here; the stream target decodes by checkpoint
         break;
     }
 

@@ -13,7 +13,8 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/run-fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-((${#targets[@]})) || targets=(mrm_header mrm_decode import_obj import_ply import_off import_stl import_gltf import_drc)
+# Default: every target that fuzz/CMakeLists.txt declares.
+((${#targets[@]})) || mapfile -t targets < <(sed -n 's/^mrmesh_fuzz_target(\([a-z_]*\) .*/\1/p' fuzz/CMakeLists.txt)
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 
 launcher=()

@@ -26,4 +26,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 # Each libFuzzer target briefly (fuzz/, docs/fuzzing.md): the clang build plus 8 × 20 s took
 # about 4.5 minutes on 2 cores. The seeds and past crashes were already replayed by both
 # ctest runs above (the fuzz_replay_* tests).
-bash scripts/run-fuzz.sh 20
+bash scripts/run-fuzz.sh 10

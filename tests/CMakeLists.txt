@@ -26,3 +26,14 @@ add_dependencies(mrmesh_tests mrmesh)
 doctest_discover_tests(mrmesh_tests
   ADD_LABELS 1
   PROPERTIES SKIP_REGULAR_EXPRESSION "MRMESH_SKIPPED" TIMEOUT 600)
+
+# The embedder's view: a C program linked with mrmesh::decoder alone, on a file the CLI encodes.
+add_executable(mrmesh_c_api_smoke c_api/decoder_smoke.c)
+set_target_properties(mrmesh_c_api_smoke PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(mrmesh_c_api_smoke PRIVATE mrmesh::decoder m)
+add_test(NAME c_api_encode_sample
+         COMMAND mrmesh encode ${PROJECT_SOURCE_DIR}/data/cat_head.obj ${CMAKE_CURRENT_BINARY_DIR}/c_api_sample.mrm
+                 --eps1 1% --eps2 0.5% --quiet)
+set_tests_properties(c_api_encode_sample PROPERTIES FIXTURES_SETUP c_api_sample)
+add_test(NAME c_api_smoke COMMAND mrmesh_c_api_smoke ${CMAKE_CURRENT_BINARY_DIR}/c_api_sample.mrm)
+set_tests_properties(c_api_smoke PROPERTIES FIXTURES_REQUIRED c_api_sample PASS_REGULAR_EXPRESSION "^ok")
