@@ -23,7 +23,7 @@ cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|js"  # "slow": statistics-heavy tests; "js": node's clients, not our code; Release only
 
-# Each libFuzzer target briefly (fuzz/, docs/fuzzing.md): the clang build plus 8 × 20 s took
-# about 4.5 minutes on 2 cores. The seeds and past crashes were already replayed by both
+# Each libFuzzer target briefly (fuzz/, docs/fuzzing.md): the clang build plus 9 × 10 s took
+# about 3.5 minutes on 2 cores. The seeds and past crashes were already replayed by both
 # ctest runs above (the fuzz_replay_* tests).
 bash scripts/run-fuzz.sh 10

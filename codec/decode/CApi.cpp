@@ -4,6 +4,7 @@
 #include "mrmesh_decoder.h"
 
 #include "codec/decode/Decoder.h"
+#include "codec/decode/IncrementalSynthesis.h"
 #include "format/Allocation.h"
 #include "format/MrmReader.h"
 
@@ -30,6 +31,8 @@ struct DecoderState {
     explicit DecoderState(const mrmesh::format::ReadOptions& o) : reader(o) {}
     mrmesh::format::MrmStreamReader reader;
     LodDecoder lod;
+    // Moves between checkpoints apply or remove the coefficients that differ.
+    mrmesh::decode::IncrementalSynthesis cache;
     mrmesh::decode::DecodeOptions options;
     std::string message;
     bool decoded = false; // lod holds a mesh
@@ -345,7 +348,13 @@ mrm_result mrm_decoder_decode(mrm_decoder* decoder, const mrm_lod_request* reque
         options.adaptive = request->uniform == 0;
         const Refusals refusals(decoder->hook);
         LodDecoder next;
-        const Status s = next.prepare(f, r, options);
+        Status s = next.prepare(f, r, options, st.cache);
+        if (!s.ok() && refusals.happened()) {
+            // The cache holds a whole K^held besides the output: under a tight memory limit,
+            // give it up and decode from scratch.
+            st.cache = mrmesh::decode::IncrementalSynthesis{};
+            s = next.prepare(f, r, options);
+        }
         if (!s.ok()) return fromStatus(st, s, refusals);
         st.lod = std::move(next);
         st.decoded = true;

@@ -4,6 +4,7 @@
 // the decoder's state only on success.
 #include "codec/decode/Decoder.h"
 #include "codec/decode/ChartCoordinates.h"
+#include "codec/decode/IncrementalSynthesis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -80,39 +81,6 @@ void computeNormalSums(Result& r) {
         }
     } else
         for (const Face& t : r.triangles) addFaceNormal(p, t, n);
-}
-
-// The coefficients of level j in segments `segments`, sorted by edge (each segment's edges
-// increase; several segments interleave). An edge in two segments is Invalid, reported for
-// the first repeat in segment order, as a dense scan would.
-Status gatherCoefficients(const format::MrmFile& f, int j, const format::Vector<std::uint32_t>& segments,
-                          format::Vector<SparseCoefficient>& w) {
-    w.clear();
-    const double step = f.header.levelStep[j];
-    for (std::uint32_t si : segments) {
-        const format::Segment& s = f.segments[si];
-        for (std::size_t i = 0; i < s.edges.size(); ++i) {
-            SparseCoefficient c{s.edges[i], {}};
-            for (int a = 0; a < 3; ++a) c.w[a] = step * double(s.values[i][a]);
-            w.push_back(c);
-        }
-    }
-    if (segments.size() < 2) return Status::success();
-    // Stable: of two equal edges the later one in segment order follows.
-    format::Vector<std::uint32_t> order(w.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return w[a].edge < w[b].edge; });
-    std::uint32_t firstRepeat = kNone;
-    for (std::size_t i = 1; i < order.size(); ++i)
-        if (w[order[i]].edge == w[order[i - 1]].edge) firstRepeat = std::min(firstRepeat, order[i]);
-    if (firstRepeat != kNone)
-        return fail(StatusCode::Invalid, "edge " + num(w[firstRepeat].edge) + " of level " +
-                                             std::to_string(j) + " appears in two segments");
-    format::Vector<SparseCoefficient> sorted(w.size());
-    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = w[order[i]];
-    w.swap(sorted);
-    return Status::success();
 }
 
 // The barycentric coordinates of a triangle's corners (hierarchy ids) in its base face.
@@ -249,8 +217,9 @@ Status chooseCheckpoint(const format::MrmFile& f, const LodRequest& request, con
 
 // morphFrom: with a value ≤ the chosen checkpoint, also synthesize that checkpoint's
 // coefficients over the same hierarchy into out.morphFrom.
+// cache: moved to the checkpoint instead of synthesizing here (not with morphs or charts).
 Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeOptions& options, Result& out,
-              std::optional<std::uint32_t> morphFrom = std::nullopt) {
+              std::optional<std::uint32_t> morphFrom, IncrementalSynthesis* cache) {
     if (Status s = checkFile(f); !s.ok()) return s;
     std::uint32_t k = 0;
     if (Status s = chooseCheckpoint(f, request, options, k); !s.ok()) return s;
@@ -304,10 +273,16 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         coarse.assign(c.begin(), c.end());
     }
 
+    const bool useCache = cache && !morphFrom && !options.charts;
     format::Vector<format::Vector<std::uint8_t>> nonzero(uniform ? 0 : depth);
     format::Vector<SparseCoefficient> w;
     LiftingWeightCache weights(hd.wavelet);
-    for (int j = 0; j < depth; ++j) {
+    if (useCache) {
+        if (Status s = cache->moveTo(f, k, depth, options.maxFaces); !s.ok()) return s;
+        c.assign(cache->positions().begin(), cache->positions().begin() + h.vertexCounts[depth]);
+        for (int j = 0; j < int(nonzero.size()); ++j) nonzero[j] = cache->flags()[j];
+    }
+    for (int j = 0; j < depth && !useCache; ++j) {
         if (Status s = gatherCoefficients(f, j, segmentsOfLevel[j], w); !s.ok()) return s;
         synthesizeLeanLevel(h, j, hd.wavelet, w, weights, c);
         if (morphFrom) {
@@ -330,18 +305,21 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         }
     }
     w = {};
+    const LeanHierarchy& H = useCache ? cache->hierarchy() : h;
 
     out.checkpoint = k;
     out.errorBound = f.checkpoints[k].errorBound;
     out.level = depth;
     Buffer<BasePoint> basePoints;
     if (options.charts)
-        if (Status s = computeBasePoints(h, depth, basePoints); !s.ok()) return s;
+        if (Status s = computeBasePoints(H, depth, basePoints); !s.ok()) return s;
     if (uniform) {
         out.positions = std::move(c);
         out.morphFrom = std::move(coarse);
         if (depth == 0)
             out.triangles.assign(baseFaces.begin(), baseFaces.end());
+        else if (useCache)
+            out.parent = H.levels[depth - 1];
         else
             out.parent = std::move(h.levels[depth - 1]);
         if (options.charts) {
@@ -366,7 +344,7 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
         }
         return Status::success();
     }
-    AdaptiveTriangulation at = buildAdaptiveTriangulation(h, hd.wavelet, nonzero);
+    AdaptiveTriangulation at = buildAdaptiveTriangulation(H, hd.wavelet, nonzero);
     const format::Checkpoint& cp = f.checkpoints[k];
     if (at.triangles.size() != cp.faces || at.vertices.size() != cp.vertices)
         return fail(StatusCode::Invalid, "checkpoint " + num(k) + " records " + num(cp.faces) +
@@ -400,7 +378,12 @@ Status decode(const format::MrmFile& f, const LodRequest& request, const DecodeO
 
 format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest& request,
                                    const DecodeOptions& options) {
-    return run(file, request, options, std::nullopt);
+    return run(file, request, options, std::nullopt, nullptr);
+}
+
+format::Status LodDecoder::prepare(const format::MrmFile& file, const LodRequest& request,
+                                   const DecodeOptions& options, IncrementalSynthesis& cache) {
+    return run(file, request, options, std::nullopt, &cache);
 }
 
 format::Status LodDecoder::prepareMorph(const format::MrmFile& file, std::uint32_t coarse, std::uint32_t fine,
@@ -408,11 +391,12 @@ format::Status LodDecoder::prepareMorph(const format::MrmFile& file, std::uint32
     LodRequest request;
     request.mode = LodMode::Checkpoint;
     request.checkpoint = fine;
-    return run(file, request, options, coarse);
+    return run(file, request, options, coarse, nullptr);
 }
 
 format::Status LodDecoder::run(const format::MrmFile& file, const LodRequest& request,
-                               const DecodeOptions& options, std::optional<std::uint32_t> morphFrom) {
+                               const DecodeOptions& options, std::optional<std::uint32_t> morphFrom,
+                               IncrementalSynthesis* cache) {
     positions_ = {};
     triangles_ = {};
     parent_ = {};
@@ -428,7 +412,7 @@ format::Status LodDecoder::run(const format::MrmFile& file, const LodRequest& re
     Result result;
     Status status;
     try {
-        status = decode(file, request, options, result, morphFrom);
+        status = decode(file, request, options, result, morphFrom, cache);
         if (status.ok()) computeNormalSums(result);
     } catch (const std::bad_alloc&) {
         return fail(StatusCode::LimitExceeded, "out of memory while decoding");

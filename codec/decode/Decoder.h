@@ -15,6 +15,8 @@
 
 namespace mrmesh::decode {
 
+class IncrementalSynthesis;
+
 enum class LodMode {
     Complete, // the last checkpoint the data reached (the whole file, or a prefix's last one)
     // The uniform mesh K^level with every coefficient of the levels below: the last checkpoint
@@ -55,6 +57,11 @@ class LodDecoder {
     // every vertex where the surface of checkpoint `coarse` ≤ fine passes at the same parameter
     // point. Synthesis is linear and its prediction is the midpoint, so the coarse surface over
     // the finer hierarchy is exactly the coarse level's; writeMorphPositions(t) then blends.
+    // The same, moving `cache` to the checkpoint by the coefficients that differ from the one
+    // it holds instead of synthesizing from scratch (IncrementalSynthesis.h); the file must be
+    // the same stream on every call with one cache. Charts are not taken from the cache.
+    format::Status prepare(const format::MrmFile& file, const LodRequest& request,
+                           const DecodeOptions& options, IncrementalSynthesis& cache);
     format::Status prepareMorph(const format::MrmFile& file, std::uint32_t coarse, std::uint32_t fine,
                                 const DecodeOptions& options = {});
 
@@ -81,7 +88,7 @@ class LodDecoder {
 
   private:
     format::Status run(const format::MrmFile& file, const LodRequest& request, const DecodeOptions& options,
-                       std::optional<std::uint32_t> morphFrom);
+                       std::optional<std::uint32_t> morphFrom, IncrementalSynthesis* cache);
 
     Buffer<Vec3d> positions_; // output vertices
     // Output indices. A uniform K^J (J > 0) keeps K^{J-1}'s tables instead, half the memory,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace mrmesh::decode {
 
@@ -108,6 +109,41 @@ void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wave
         ++e;
     }
     predictUpTo(E);
+}
+
+// The coefficients of level j in segments `segments`, sorted by edge (each segment's edges
+// increase; several segments interleave). An edge in two segments is Invalid, reported for
+// the first repeat in segment order, as a dense scan would.
+format::Status gatherCoefficients(const format::MrmFile& f, int j,
+                                  const format::Vector<std::uint32_t>& segments,
+                                  format::Vector<SparseCoefficient>& w) {
+    w.clear();
+    const double step = f.header.levelStep[j];
+    for (std::uint32_t si : segments) {
+        const format::Segment& s = f.segments[si];
+        for (std::size_t i = 0; i < s.edges.size(); ++i) {
+            SparseCoefficient c{s.edges[i], {}};
+            for (int a = 0; a < 3; ++a) c.w[a] = step * double(s.values[i][a]);
+            w.push_back(c);
+        }
+    }
+    if (segments.size() < 2) return format::Status::success();
+    // Stable: of two equal edges the later one in segment order follows.
+    format::Vector<std::uint32_t> order(w.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return w[a].edge < w[b].edge; });
+    std::uint32_t firstRepeat = kNone;
+    for (std::size_t i = 1; i < order.size(); ++i)
+        if (w[order[i]].edge == w[order[i - 1]].edge) firstRepeat = std::min(firstRepeat, order[i]);
+    if (firstRepeat != kNone)
+        return format::Status::failure(format::StatusCode::Invalid,
+                                       "edge " + std::to_string(w[firstRepeat].edge) + " of level " +
+                                           std::to_string(j) + " appears in two segments");
+    format::Vector<SparseCoefficient> sorted(w.size());
+    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = w[order[i]];
+    w.swap(sorted);
+    return format::Status::success();
 }
 
 } // namespace mrmesh::decode

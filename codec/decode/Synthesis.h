@@ -6,6 +6,7 @@
 
 #include "codec/decode/SubdivisionHierarchy.h"
 #include "format/MrmFile.h"
+#include "format/Status.h"
 
 #include <array>
 #include <vector>
@@ -73,5 +74,11 @@ class LiftingWeightCache {
 void synthesizeLeanLevel(const LeanHierarchy& h, int level, format::Wavelet wavelet,
                          const format::Vector<SparseCoefficient>& w, LiftingWeightCache& weights,
                          Buffer<Vec3d>& c);
+
+// The coefficients of level j in the given segments of f (indices into f.segments), dequantized
+// and sorted by edge, as synthesizeLeanLevel takes them. Invalid when an edge is in two of them.
+format::Status gatherCoefficients(const format::MrmFile& f, int j,
+                                  const format::Vector<std::uint32_t>& segments,
+                                  format::Vector<SparseCoefficient>& w);
 
 } // namespace mrmesh::decode

@@ -161,7 +161,11 @@ typedef struct mrm_mesh_info {
    (replacing the previous one only on success). Fails with MRM_ERROR_BAD_REQUEST when no
    reached checkpoint fits the request, MRM_ERROR_LIMIT beyond max_faces,
    MRM_ERROR_OUT_OF_MEMORY beyond the memory limit. The output is crack-free; the adaptive
-   mesh is exactly the decoded surface (spec §11). */
+   mesh is exactly the decoded surface (spec §11). Moving from one checkpoint to another
+   applies or removes only the coefficients that differ (synthesis is linear), so refining as
+   bytes arrive, or coarsening as a model recedes, costs what changes; positions then differ
+   from a fresh decode by float rounding only (a fresh synthesis every 64 moves keeps it so).
+   Under a memory limit too tight for that state, the decoder falls back to decoding afresh. */
 mrm_result mrm_decoder_decode(mrm_decoder* decoder, const mrm_lod_request* request, mrm_mesh_info* out);
 
 /* The decoded mesh into caller buffers; capacity counts elements (floats, indices). Positions
