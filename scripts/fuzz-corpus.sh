@@ -24,7 +24,7 @@ max_seed=65536
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 corpus="$root/fuzz/corpus"
-targets=(mrm_header mrm_decode import_obj import_ply import_off
+targets=(mrm_header mrm_decode mrm_stream import_obj import_ply import_off
          import_stl import_gltf import_drc)
 for t in "${targets[@]}"; do rm -rf "${corpus:?}/$t"; mkdir -p "$corpus/$t"; done
 
@@ -107,6 +107,11 @@ if len(ends) > 2:
     open(stem + ".cut.mrm", "wb").write(data[:(ends[1] + ends[2]) // 2])
 PY
 done
+# Stream seeds: 2 control bytes (fuzz/fuzz_mrm_stream.cpp: the piece sizes' seed) before the file.
+for f in "$corpus"/mrm_header/*.mrm; do
+  printf '\x5a\x13' | cat - "$f" >"$corpus/mrm_stream/$(basename "$f")"
+done
+
 # Decode seeds: 4 control bytes (fuzz/fuzz_mrm_decode.cpp) before the file, one per mode.
 for f in "$corpus"/mrm_header/*.mrm; do
   name=$(basename "$f" .mrm)

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <thread>
 
 using namespace mrmesh;
 using namespace mrmesh::test;
@@ -299,4 +300,41 @@ TEST_CASE("cApiRejectsBadArgumentsWithoutTouchingTheDecoder") {
     CHECK(mrm_decoder_decode(d, &r, nullptr) == MRM_ERROR_BAD_ARGUMENT);
     mrm_checkpoint_info cp{};
     CHECK(mrm_decoder_checkpoint_info(d, fileInfo(d).checkpoints, &cp) == MRM_ERROR_BAD_ARGUMENT);
+}
+
+TEST_CASE("cApiSeparateDecodersRunConcurrentlyOnTwoThreads") {
+    const std::vector<std::uint8_t> bytes = encodedBytes("spot.obj", "1%", "0.5%");
+    auto run = [&](std::vector<double>& positions, Counter& counter) {
+        mrm_allocator allocator{countedAllocate, countedDeallocate, &counter};
+        mrm_decoder_options options{};
+        options.allocator = &allocator;
+        mrm_decoder* d = nullptr;
+        if (mrm_decoder_create(&options, &d) != MRM_OK) return;
+        for (std::size_t at = 0; at < bytes.size(); at += 97) {
+            if (mrm_decoder_feed(d, bytes.data() + at, std::min<std::size_t>(97, bytes.size() - at)) !=
+                MRM_OK)
+                continue;
+            mrm_lod_request r{};
+            r.mode = MRM_LOD_COMPLETE;
+            mrm_mesh_info mesh{};
+            if (mrm_decoder_decode(d, &r, &mesh) != MRM_OK) break;
+            positions.assign(3 * mesh.vertex_count, 0);
+            mrm_decoder_write_positions_f64(d, positions.data(), positions.size());
+        }
+        mrm_decoder_destroy(d);
+    };
+    std::vector<double> a, b, alone;
+    Counter ca, cb, calone;
+    std::thread first(run, std::ref(a), std::ref(ca)), second(run, std::ref(b), std::ref(cb));
+    first.join();
+    second.join();
+    run(alone, calone);
+    REQUIRE(!alone.empty());
+    CHECK(a == alone);
+    CHECK(b == alone);
+    // Each decoder's allocations went through its own hook only (the scope is per thread).
+    CHECK(ca.peak == calone.peak);
+    CHECK(cb.peak == calone.peak);
+    CHECK(ca.live == 0);
+    CHECK(cb.live == 0);
 }

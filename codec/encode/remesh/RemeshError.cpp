@@ -131,7 +131,8 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
         ParamTriangleGrid knotGrid(knotTris);
         auto rhoJ = [&](ParamPoint q) {
             GridLocation g = knotGrid.locate(q);
-            if (g.triangle == kInvalidId) throwMeshError("remesh error: a point of K⁰ lies in no triangle of K^J");
+            if (g.triangle == kInvalidId)
+                throwMeshError("remesh error: a point of K⁰ lies in no triangle of K^J");
             const Triangle& t = knotFaces[g.triangle];
             return g.bary[0] * knotPos[t[0]] + g.bary[1] * knotPos[t[1]] + g.bary[2] * knotPos[t[2]];
         };
