@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite: first the Release build,
-# then the AddressSanitizer + UndefinedBehaviorSanitizer build (the readers' robustness
-# tests must pass under both). This is what CI runs (.ci/run).
+# Installs what is missing, builds, and runs the whole test suite: first the Release build
+# (with the WebAssembly decoder its tests load), then the AddressSanitizer +
+# UndefinedBehaviorSanitizer build (the readers' robustness tests must pass under both), then
+# a short libFuzzer run of every fuzz target. This is what CI runs (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

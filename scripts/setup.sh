@@ -37,37 +37,30 @@ else
   echo "setup: all packages present" >&2
 fi
 
-# The glTF clients' tests (tests/test_js_clients.cpp) skip without node or these packages.
-js_dir="$(cd "$(dirname "$0")/.." && pwd)/tests/js"
-if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
-  # npm ci writes node_modules/.package-lock.json; a copy of the lock beside it says that
-  # node_modules was installed from this very lock.
-  stamp="$js_dir/node_modules/.mrmesh-lock-installed"
-  if [ -f "$stamp" ] && cmp -s "$stamp" "$js_dir/package-lock.json"; then
-    echo "setup: tests/js node_modules up to date" >&2
-  else
-    echo "setup: npm ci in tests/js" >&2
-    (cd "$js_dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error >/dev/null)
-    cp "$js_dir/package-lock.json" "$stamp"
+# npm packages pinned by a package-lock.json, installed with `npm ci` only when node_modules
+# was not installed from this very lock (npm ci writes node_modules/.package-lock.json; a copy
+# of the lock beside it is the stamp). Without node or npm the tests that need them skip.
+npm_ci() { # folder, what its tests are, extra npm flags...
+  local dir="$root/$1" what=$2
+  shift 2
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    echo "setup: node or npm not found; $what will be skipped" >&2
+    return
   fi
-else
-  echo "setup: node or npm not found; the JS client tests (tests/js) will be skipped" >&2
-fi
-
-# web/ (the WebAssembly decoder's wrapper, example and tests): three, playwright-core and
-# zstd-napi, pinned by web/package-lock.json. zstd-napi is there for the zstd C sources it
-# ships, which scripts/build-wasm.sh compiles; --ignore-scripts keeps npm from building or
-# fetching its native addon. Its tests (tests/test_wasm.cpp) skip without node or these.
-web_dir="$(cd "$(dirname "$0")/.." && pwd)/web"
-if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
-  web_stamp="$web_dir/node_modules/.mrmesh-lock-installed"
-  if [ -f "$web_stamp" ] && cmp -s "$web_stamp" "$web_dir/package-lock.json"; then
-    echo "setup: web node_modules up to date" >&2
+  local stamp="$dir/node_modules/.mrmesh-lock-installed"
+  if [ -f "$stamp" ] && cmp -s "$stamp" "$dir/package-lock.json"; then
+    echo "setup: $(basename "$dir") node_modules up to date" >&2
   else
-    echo "setup: npm ci in web" >&2
-    (cd "$web_dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
-    cp "$web_dir/package-lock.json" "$web_stamp"
+    echo "setup: npm ci in $(basename "$dir")" >&2
+    (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci "$@" --no-audit --no-fund --loglevel=error >/dev/null)
+    cp "$dir/package-lock.json" "$stamp"
   fi
-else
-  echo "setup: node or npm not found; the WebAssembly tests (web/) will be skipped" >&2
-fi
+}
+root="$(cd "$(dirname "$0")/.." && pwd)"
+# tests/js: gltf-validator, three and playwright-core for tests/test_js_clients.cpp.
+npm_ci tests/js "the JS client tests (tests/js)"
+# web/: three, playwright-core and zstd-napi for the WebAssembly decoder's wrapper, example and
+# tests (tests/test_wasm.cpp). zstd-napi is there for the zstd C sources it ships, which
+# scripts/build-wasm.sh compiles; --ignore-scripts keeps npm from building or fetching its
+# native addon.
+npm_ci web "the WebAssembly tests (web/)" --ignore-scripts

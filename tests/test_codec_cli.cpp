@@ -23,9 +23,6 @@ fs::path tempDir() {
     return scratchDir("codec");
 }
 
-std::string sample(const char* name) {
-    return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
 
 std::vector<char> readBytes(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);

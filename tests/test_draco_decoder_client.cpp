@@ -21,9 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string sample(const char* name) {
-    return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
 
 std::vector<std::uint8_t> bytesOf(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -21,9 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string sample(const char* name) {
-    return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
 
 // Binary STL (mrmesh writes no STL): 80-byte header, count, 50 bytes per triangle.
 void writeBinaryStl(const fs::path& path, const TriangleMesh& mesh) {

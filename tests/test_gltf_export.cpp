@@ -28,9 +28,6 @@ fs::path tempDir() {
     return scratchDir("gltf_export");
 }
 
-std::string sample(const char* name) {
-    return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
 
 // The JSON of a .glb (its first chunk) or of a .gltf.
 nlohmann::json gltfJson(const fs::path& path) {

@@ -157,25 +157,13 @@ bool requireNodeModules(bool needChromium) {
     return true;
 }
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream f(p);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
 
 // Runs `node SCRIPT ARGS...` and returns its JSON output; fails the test when it exits non-zero.
 json runNode(const std::string& script, const std::vector<std::string>& args, const fs::path& dir) {
-    std::string cmd = quote(nodePath()) + " " + quote((jsDir() / script).string());
-    for (const std::string& a : args) cmd += " " + quote(a);
+    std::string cmd = shellQuote(nodePath()) + " " + shellQuote((jsDir() / script).string());
+    for (const std::string& a : args) cmd += " " + shellQuote(a);
     fs::path out = dir / (script + ".json"), err = dir / (script + ".err");
-    cmd += " > " + quote(out.string()) + " 2> " + quote(err.string());
+    cmd += " > " + shellQuote(out.string()) + " 2> " + shellQuote(err.string());
     int rc = std::system(cmd.c_str());
     INFO("command: " << cmd);
     INFO("stderr: " << readText(err));

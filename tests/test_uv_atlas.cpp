@@ -111,9 +111,6 @@ double length(const std::array<double, 3>& a, const std::array<double, 3>& b) {
                      (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-std::string sample(const char* name) {
-    return std::string(MRMESH_SOURCE_DIR) + "/data/" + name;
-}
 
 } // namespace
 

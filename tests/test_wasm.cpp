@@ -38,18 +38,6 @@ fs::path wasmDir() {
     return dir && *dir ? fs::path(dir) : sourceDir() / "build-wasm";
 }
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream f(p);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
 
 // The node binary, or "" after printing MRMESH_SKIPPED when something the tests need is missing.
 std::string requireWebTools(bool needChromium) {
@@ -85,10 +73,10 @@ std::string requireWebTools(bool needChromium) {
 void runNodeTest(const std::string& node, const std::string& script) {
     const fs::path dir = scratchDir("wasm");
     const fs::path out = dir / (script + ".out");
-    const std::string cmd = "MRMESH_CLI=" + quote(cliPath()) +
-                            " MRMESH_WASM_DIR=" + quote(wasmDir().string()) + " " + quote(node) + " --test " +
-                            quote((sourceDir() / "web" / "test" / script).string()) + " > " +
-                            quote(out.string()) + " 2>&1";
+    const std::string cmd = "MRMESH_CLI=" + shellQuote(cliPath()) +
+                            " MRMESH_WASM_DIR=" + shellQuote(wasmDir().string()) + " " + shellQuote(node) + " --test " +
+                            shellQuote((sourceDir() / "web" / "test" / script).string()) + " > " +
+                            shellQuote(out.string()) + " 2>&1";
     const int status = std::system(cmd.c_str());
     const std::string output = readText(out);
     INFO("command: " << cmd);
