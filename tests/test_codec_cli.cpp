@@ -23,7 +23,6 @@ fs::path tempDir() {
     return scratchDir("codec");
 }
 
-
 std::vector<char> readBytes(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};

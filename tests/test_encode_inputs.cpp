@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 // Binary STL (mrmesh writes no STL): 80-byte header, count, 50 bytes per triangle.
 void writeBinaryStl(const fs::path& path, const TriangleMesh& mesh) {
     std::vector<std::uint8_t> out(80, 0);

@@ -28,7 +28,6 @@ fs::path tempDir() {
     return scratchDir("gltf_export");
 }
 
-
 // The JSON of a .glb (its first chunk) or of a .gltf.
 nlohmann::json gltfJson(const fs::path& path) {
     std::vector<std::uint8_t> bytes = fileBytes(path.string());

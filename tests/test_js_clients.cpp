@@ -157,7 +157,6 @@ bool requireNodeModules(bool needChromium) {
     return true;
 }
 
-
 // Runs `node SCRIPT ARGS...` and returns its JSON output; fails the test when it exits non-zero.
 json runNode(const std::string& script, const std::vector<std::string>& args, const fs::path& dir) {
     std::string cmd = shellQuote(nodePath()) + " " + shellQuote((jsDir() / script).string());

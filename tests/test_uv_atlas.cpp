@@ -111,7 +111,6 @@ double length(const std::array<double, 3>& a, const std::array<double, 3>& b) {
                      (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-
 } // namespace
 
 TEST_CASE("atlasChartsAreInsideTheSquareAGutterApartAndSimilarToTheirFacesAtOneScale") {

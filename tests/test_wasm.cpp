@@ -38,7 +38,6 @@ fs::path wasmDir() {
     return dir && *dir ? fs::path(dir) : sourceDir() / "build-wasm";
 }
 
-
 // The node binary, or "" after printing MRMESH_SKIPPED when something the tests need is missing.
 std::string requireWebTools(bool needChromium) {
     const std::string node = onPath("node");
@@ -74,9 +73,9 @@ void runNodeTest(const std::string& node, const std::string& script) {
     const fs::path dir = scratchDir("wasm");
     const fs::path out = dir / (script + ".out");
     const std::string cmd = "MRMESH_CLI=" + shellQuote(cliPath()) +
-                            " MRMESH_WASM_DIR=" + shellQuote(wasmDir().string()) + " " + shellQuote(node) + " --test " +
-                            shellQuote((sourceDir() / "web" / "test" / script).string()) + " > " +
-                            shellQuote(out.string()) + " 2>&1";
+                            " MRMESH_WASM_DIR=" + shellQuote(wasmDir().string()) + " " + shellQuote(node) +
+                            " --test " + shellQuote((sourceDir() / "web" / "test" / script).string()) +
+                            " > " + shellQuote(out.string()) + " 2>&1";
     const int status = std::system(cmd.c_str());
     const std::string output = readText(out);
     INFO("command: " << cmd);

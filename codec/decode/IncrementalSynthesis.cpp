@@ -16,7 +16,18 @@ format::Status IncrementalSynthesis::moveTo(const format::MrmFile& f, std::uint3
                                             std::uint64_t maxFaces) {
     const Fingerprint now{f.header.levels, std::uint32_t(f.base.positions.size()),
                           std::uint32_t(f.base.faces.size()), f.header.segmentCount, f.header.wavelet};
-    if (!valid_ || !(now == fingerprint_) || moves_ >= kMovesBeforeRefresh) {
+    // A jump across more coefficients than the target holds is cheaper to synthesize afresh:
+    // a fresh synthesis visits the target's coefficients once, a move visits the difference
+    // and the supports it reaches at every finer level.
+    bool jump = false;
+    if (valid_) {
+        std::uint64_t differ = 0, target = 0;
+        for (std::uint32_t s = std::min(k, checkpoint_); s < std::max(k, checkpoint_); ++s)
+            differ += f.segments[s].edges.size();
+        for (std::uint32_t s = 0; s < k; ++s) target += f.segments[s].edges.size();
+        jump = differ > target;
+    }
+    if (!valid_ || !(now == fingerprint_) || moves_ >= kMovesBeforeRefresh || jump) {
         valid_ = false;
         if (format::Status s = synthesizeFresh(f, k, depth, maxFaces); !s.ok()) return s;
         fingerprint_ = now;

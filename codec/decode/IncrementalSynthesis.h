@@ -14,7 +14,9 @@
 // The incremental sums round differently from a fresh synthesis (they are not bit-identical
 // to §10's order of operations); the difference is a few units of rounding of the model's size
 // per move, far below the τ of spec §12. After kMovesBeforeRefresh moves, or when the stream
-// no longer matches, the next move synthesizes from scratch so that differences never pile up.
+// no longer matches, the next move synthesizes from scratch so that differences never pile up;
+// so does a jump across more coefficients than the target checkpoint holds, which is cheaper
+// that way.
 #pragma once
 
 #include "codec/decode/AdaptiveTriangulation.h"
