@@ -5,6 +5,7 @@
 #include "convert/MeshIO.h"
 #include "mesh/TriangleMesh.h"
 
+#include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -19,6 +20,47 @@ namespace mrmesh::test {
 inline std::vector<std::uint8_t> fileBytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The JSON of a .glb (its first chunk) or of a .gltf.
+inline nlohmann::json gltfJson(const std::string& path) {
+    const std::vector<std::uint8_t> bytes = fileBytes(path);
+    REQUIRE(bytes.size() >= 20);
+    if (std::memcmp(bytes.data(), "glTF", 4) != 0) return nlohmann::json::parse(bytes.begin(), bytes.end());
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    REQUIRE(20 + std::size_t(length) <= bytes.size());
+    return nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + length);
+}
+
+// The Draco bitstreams of a .glb's KHR_draco_mesh_compression primitives, one per mesh: what
+// draco_decoder reads as a .drc file.
+inline std::vector<std::vector<std::uint8_t>> dracoBitstreams(const std::string& glb) {
+    const std::vector<std::uint8_t> bytes = fileBytes(glb);
+    REQUIRE(bytes.size() >= 28);
+    std::uint32_t jsonLength = 0, binLength = 0;
+    std::memcpy(&jsonLength, bytes.data() + 12, 4);
+    const std::size_t bin = 20 + std::size_t(jsonLength) + 8;
+    REQUIRE(bin <= bytes.size());
+    std::memcpy(&binLength, bytes.data() + bin - 8, 4);
+    REQUIRE(bin + binLength <= bytes.size());
+    const nlohmann::json doc = gltfJson(glb);
+    std::vector<std::vector<std::uint8_t>> out;
+    for (const nlohmann::json& mesh : doc["meshes"]) {
+        const int view = mesh["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["bufferView"];
+        const std::size_t offset = doc["bufferViews"][view].value("byteOffset", 0);
+        const std::size_t length = doc["bufferViews"][view]["byteLength"];
+        REQUIRE(offset + length <= binLength);
+        out.emplace_back(bytes.begin() + std::ptrdiff_t(bin + offset),
+                         bytes.begin() + std::ptrdiff_t(bin + offset + length));
+    }
+    return out;
+}
+
+inline void writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    REQUIRE(out.good());
 }
 
 inline std::vector<std::uint8_t> stringBytes(const std::string& s) {

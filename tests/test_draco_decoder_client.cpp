@@ -2,6 +2,7 @@
 // client, and gives back the mesh mrmesh meant within the quantization it reported: .drc from
 // `convert` and `decode` (float positions, exact), `decode --draco` (quantized), and the
 // KHR_draco_mesh_compression primitives of `decode --draco` and `export --draco` glTFs.
+#include "GltfTestSupport.h"
 #include "convert/MeshIO.h"
 #include "support/DracoTool.h"
 #include "support/RunCli.h"
@@ -20,49 +21,6 @@ using namespace mrmesh::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::uint8_t> bytesOf(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-nlohmann::json glbJson(const fs::path& glb) {
-    const std::vector<std::uint8_t> bytes = bytesOf(glb);
-    REQUIRE(bytes.size() >= 20);
-    std::uint32_t jsonLength = 0;
-    std::memcpy(&jsonLength, bytes.data() + 12, 4);
-    REQUIRE(20 + std::size_t(jsonLength) <= bytes.size());
-    return nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + jsonLength);
-}
-
-// The Draco bitstreams of a .glb's KHR_draco_mesh_compression primitives, one per mesh.
-std::vector<std::vector<std::uint8_t>> dracoBitstreams(const fs::path& glb) {
-    const std::vector<std::uint8_t> bytes = bytesOf(glb);
-    REQUIRE(bytes.size() >= 28);
-    std::uint32_t jsonLength = 0, binLength = 0;
-    std::memcpy(&jsonLength, bytes.data() + 12, 4);
-    const std::size_t bin = 20 + std::size_t(jsonLength) + 8;
-    REQUIRE(bin <= bytes.size());
-    std::memcpy(&binLength, bytes.data() + bin - 8, 4);
-    REQUIRE(bin + binLength <= bytes.size());
-    const nlohmann::json doc = glbJson(glb);
-    std::vector<std::vector<std::uint8_t>> out;
-    for (const nlohmann::json& mesh : doc["meshes"]) {
-        const int view = mesh["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["bufferView"];
-        const std::size_t offset = doc["bufferViews"][view].value("byteOffset", 0);
-        const std::size_t length = doc["bufferViews"][view]["byteLength"];
-        REQUIRE(offset + length <= binLength);
-        out.emplace_back(bytes.begin() + std::ptrdiff_t(bin + offset),
-                         bytes.begin() + std::ptrdiff_t(bin + offset + length));
-    }
-    return out;
-}
-
-void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-    REQUIRE(out.good());
-}
 
 // draco_decoder's output (binary float PLY) against the mesh mrmesh wrote without Draco:
 // the same number of triangles, and every decoded vertex within `tolerance` of an expected
@@ -157,9 +115,9 @@ TEST_CASE("draco_decoderReadsEveryDracoPrimitiveOfDecodeAndExportGlbWithinItsRep
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
     REQUIRE(runCli({"decode", mrm, ply.string(), "--quiet"}).exitCode == 0);
-    const auto streams = dracoBitstreams(glb);
+    const auto streams = dracoBitstreams(glb.string());
     REQUIRE(streams.size() == 1);
-    writeBytes(dir / "lod_draco_primitive.drc", streams[0]);
+    writeBytes((dir / "lod_draco_primitive.drc").string(), streams[0]);
     TriangleMesh lod = readMeshFile(ply.string()).mesh;
     for (Vec3& p : lod.positions) p = {double(float(p.x)), double(float(p.y)), double(float(p.z))};
     checkDecodesTo(dir / "lod_draco_primitive.drc", lod, reported(r.err, "quantization adds "));
@@ -170,9 +128,9 @@ TEST_CASE("draco_decoderReadsEveryDracoPrimitiveOfDecodeAndExportGlbWithinItsRep
     CliResult x = runCli({"export", mrm, chain.string(), "--lods", "6%,3%,1.8%", "--draco"});
     INFO(x.err);
     REQUIRE(x.exitCode == 0);
-    const auto levels = dracoBitstreams(chain);
+    const auto levels = dracoBitstreams(chain.string());
     REQUIRE(levels.size() == 3);
-    const nlohmann::json doc = glbJson(chain);
+    const nlohmann::json doc = gltfJson(chain.string());
     for (std::size_t i = 0; i < levels.size(); ++i) {
         CAPTURE(i);
         // Mesh i's extras (full precision): the total bound and the Draco part of it.
@@ -186,7 +144,7 @@ TEST_CASE("draco_decoderReadsEveryDracoPrimitiveOfDecodeAndExportGlbWithinItsRep
         CHECK(3 * level.triangles.size() == std::size_t(extras["faces"].get<int>()) * 3);
         for (Vec3& p : level.positions) p = {double(float(p.x)), double(float(p.y)), double(float(p.z))};
         const fs::path drc = dir / ("chain_" + std::to_string(i) + ".drc");
-        writeBytes(drc, levels[i]);
+        writeBytes(drc.string(), levels[i]);
         checkDecodesTo(drc, level, added);
     }
 }

@@ -28,17 +28,6 @@ fs::path tempDir() {
     return scratchDir("gltf_export");
 }
 
-// The JSON of a .glb (its first chunk) or of a .gltf.
-nlohmann::json gltfJson(const fs::path& path) {
-    std::vector<std::uint8_t> bytes = fileBytes(path.string());
-    REQUIRE(bytes.size() >= 20);
-    if (std::memcmp(bytes.data(), "glTF", 4) != 0) return nlohmann::json::parse(bytes.begin(), bytes.end());
-    std::uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    REQUIRE(20 + std::size_t(length) <= bytes.size());
-    return nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + length);
-}
-
 Vec3 asFloat(const Vec3& p) {
     return {double(float(p.x)), double(float(p.y)), double(float(p.z))};
 }
@@ -116,7 +105,7 @@ TEST_CASE("gltfAndGlbWrittenByMrmeshReadBackWithTheSameTrianglesAndFloatPosition
 TEST_CASE("gltfUsesShortIndicesWhenTheyFitAndHasPositionMinMaxAndUnitNormals") {
     const fs::path path = tempDir() / "accessors.gltf";
     writeMeshFile(path.string(), spotMesh(), "spot");
-    const nlohmann::json doc = gltfJson(path);
+    const nlohmann::json doc = gltfJson(path.string());
     CHECK(doc["asset"]["generator"] == "mrmesh");
     const nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
     const nlohmann::json& position = doc["accessors"][prim["attributes"]["POSITION"].get<int>()];
@@ -151,7 +140,7 @@ TEST_CASE("dracoGltfReadsBackWithinTheReportedQuantizationError") {
         document.levels.push_back(level);
         const fs::path path = tempDir() / (binary ? "draco.glb" : "draco.gltf");
         writeFileBytes(path.string(), encodeGltf(document));
-        const nlohmann::json doc = gltfJson(path);
+        const nlohmann::json doc = gltfJson(path.string());
         CHECK(doc["extensionsRequired"] == nlohmann::json::array({"KHR_draco_mesh_compression"}));
         const nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
         CHECK(prim["extensions"].contains("KHR_draco_mesh_compression"));
@@ -182,13 +171,13 @@ TEST_CASE("convertAndDecodeNameTheGltfNodeAfterTheInput") {
     CliResult c = runCli({"convert", sample("spot.obj"), glb.string(), "--quiet"});
     INFO(c.err);
     REQUIRE(c.exitCode == 0);
-    CHECK(gltfJson(glb)["nodes"][0]["name"] == "spot");
+    CHECK(gltfJson(glb.string())["nodes"][0]["name"] == "spot");
 
     const fs::path decoded = tempDir() / "decoded.gltf";
     CliResult d = runCli({"decode", encodedSpot().mrm.string(), decoded.string()});
     INFO(d.err);
     REQUIRE(d.exitCode == 0);
-    const nlohmann::json doc = gltfJson(decoded);
+    const nlohmann::json doc = gltfJson(decoded.string());
     CHECK(doc["nodes"][0]["name"] == "spot.obj"); // the name encode stored: the input's file name
     CHECK(doc["scenes"][0]["nodes"] == nlohmann::json::array({0}));
 }
@@ -206,7 +195,7 @@ TEST_CASE("exportWritesAnMsftLodChainWithDecreasingCoverageAndFaces") {
             CliResult r = runCli(args);
             INFO(r.err);
             REQUIRE(r.exitCode == 0);
-            const nlohmann::json doc = gltfJson(out);
+            const nlohmann::json doc = gltfJson(out.string());
             const std::size_t n = doc["nodes"].size();
             REQUIRE(n >= 2);
             CHECK(doc["meshes"].size() == n);
@@ -257,7 +246,7 @@ TEST_CASE("spotEncodedThenDecodedToGlbKeepsItsBoundingBoxWithinTheStoredBound") 
         INFO(r.err);
         REQUIRE(r.exitCode == 0);
         if (draco) CHECK(r.err.find("Draco: ") != std::string::npos);
-        const nlohmann::json extras = gltfJson(out)["nodes"][0]["extras"]["mrmesh"];
+        const nlohmann::json extras = gltfJson(out.string())["nodes"][0]["extras"]["mrmesh"];
         const double bound = extras["error_bound"];
         const double stored = encodedSpot().info["checkpoints"].back()["error_bound"];
         if (draco) {

@@ -312,7 +312,7 @@ UvGltf readUvPrimitive(const fs::path& path, int node = 0) {
 // none meets another except along shared edges or corners. Checked by an area count: every
 // triangle lies inside [0, 1]², and rasterising all of them at texel centres on a fine grid
 // marks no texel twice.
-void checkUvsDoNotOverlap(const UvGltf& g, double orientationSlack) {
+void checkUvsDoNotOverlap(const UvGltf& g) {
     const std::size_t T = g.indices.size() / 3;
     REQUIRE(T > 0);
     REQUIRE(g.uvs.size() * 3 == g.positions.size() * 2);
@@ -329,7 +329,7 @@ void checkUvsDoNotOverlap(const UvGltf& g, double orientationSlack) {
             CHECK(uv[i][1] >= 0);
             CHECK(uv[i][1] <= 1);
         }
-        if (area(uv) <= orientationSlack) ++flipped;
+        if (area(uv) <= 0) ++flipped;
         const double x0 = std::min({uv[0][0], uv[1][0], uv[2][0]}),
                      x1 = std::max({uv[0][0], uv[1][0], uv[2][0]});
         const double y0 = std::min({uv[0][1], uv[1][1], uv[2][1]}),
@@ -350,32 +350,6 @@ void checkUvsDoNotOverlap(const UvGltf& g, double orientationSlack) {
     }
     CHECK(flipped == 0);
     CHECK(doubles == 0);
-}
-
-// The Draco bitstream of a .glb's first KHR_draco_mesh_compression primitive.
-std::vector<std::uint8_t> dracoBitstreamOfGlb(const fs::path& path) {
-    const std::vector<std::uint8_t> bytes = fileBytes(path.string());
-    REQUIRE(bytes.size() >= 28);
-    std::uint32_t jsonLength = 0, binLength = 0;
-    std::memcpy(&jsonLength, bytes.data() + 12, 4);
-    REQUIRE(28 + std::size_t(jsonLength) <= bytes.size());
-    const nlohmann::json doc = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + jsonLength);
-    const std::size_t bin = 20 + std::size_t(jsonLength) + 8;
-    std::memcpy(&binLength, bytes.data() + bin - 8, 4);
-    const int view =
-        doc["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["bufferView"];
-    const std::size_t offset = doc["bufferViews"][view].value("byteOffset", 0),
-                      length = doc["bufferViews"][view]["byteLength"];
-    REQUIRE(offset + length <= binLength);
-    REQUIRE(bin + offset + length <= bytes.size());
-    return {bytes.begin() + std::ptrdiff_t(bin + offset),
-            bytes.begin() + std::ptrdiff_t(bin + offset + length)};
-}
-
-void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-    REQUIRE(out.good());
 }
 
 std::vector<Uv> objTexcoords(const fs::path& path) {
@@ -411,7 +385,7 @@ TEST_CASE("decodeAndExportWithUvParamWriteNonOverlappingTexcoordsThatValidateOnE
         INFO(r.err);
         REQUIRE(r.exitCode == 0);
         const UvGltf g = readUvPrimitive(out);
-        checkUvsDoNotOverlap(g, 0);
+        checkUvsDoNotOverlap(g);
         // Splitting at seams keeps the surface: the same triangles as without --uv.
         const fs::path plain = dir / "spot_plain.obj";
         std::vector<std::string> plainArgs = {"decode", mrm.string(), plain.string(), "--quiet"};
@@ -437,7 +411,9 @@ TEST_CASE("decodeAndExportWithUvParamWriteNonOverlappingTexcoordsThatValidateOnE
         MESSAGE("MRMESH_SKIPPED: draco_decoder is not on PATH (Debian package draco); Draco UVs not checked");
     } else {
         const fs::path drc = dir / "spot_uv_primitive.drc", obj = dir / "spot_uv_primitive.obj";
-        writeBytes(drc, dracoBitstreamOfGlb(draco));
+        const auto streams = dracoBitstreams(draco.string());
+        REQUIRE(streams.size() == 1);
+        writeBytes(drc.string(), streams[0]);
         REQUIRE(runDracoDecoder(drc, obj) == 0);
         const std::vector<Uv> decoded = objTexcoords(obj);
         const UvGltf p = readUvPrimitive(plain);
@@ -459,7 +435,7 @@ TEST_CASE("decodeAndExportWithUvParamWriteNonOverlappingTexcoordsThatValidateOnE
     CliResult x = runCli({"export", mrm.string(), lods.string(), "--lods", "3", "--uv", "param", "--quiet"});
     INFO(x.err);
     REQUIRE(x.exitCode == 0);
-    for (int node = 0; node < 3; ++node) checkUvsDoNotOverlap(readUvPrimitive(lods, node), 0);
+    for (int node = 0; node < 3; ++node) checkUvsDoNotOverlap(readUvPrimitive(lods, node));
 }
 
 TEST_CASE("uvParamNeedsAGltfOutput") {

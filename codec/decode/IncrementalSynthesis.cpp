@@ -139,9 +139,7 @@ void IncrementalSynthesis::applyDifference(const format::MrmFile& f, std::uint32
                 lowest = std::min<int>(lowest, f.segments[s].level);
                 break;
             }
-    if (lowest >= held_) { // only zero coefficients differ: flags may still (explicit zeros)
-        return;
-    }
+    if (lowest >= held_) return; // only explicit zeros differ: no position or flag changes
     // The scratch arrays persist across moves and are cleared through the lists of what was
     // set, so a move costs what it changes, not the size of K^held.
     const std::size_t V = c_.size();
