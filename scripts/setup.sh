@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libdraco-dev draco
-  libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev fonts-dejavu-core
   libcli11-dev
   doctest-dev
   clang libclang-rt-14-dev
