@@ -20,9 +20,8 @@ namespace {
 
 struct DecodeCommandOptions {
     std::string input, output;
-    std::optional<int> level;
-    std::optional<std::string> tolerance;
-    std::optional<std::uint64_t> faces, bytes;
+    LodChoice lod;
+    std::optional<std::uint64_t> bytes;
     bool uniform = false;
     bool draco = false;
     double dracoFraction = 0.1;
@@ -43,26 +42,12 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
     if (uv && !gltf) throw Error(ErrorKind::Usage, "--uv param needs a .glb or .gltf output");
     format::MrmFile file = readMrmFile(o.input, o.bytes.value_or(~0ull));
     const double diagonal = diagonalOf(file.header);
-    decode::LodRequest request;
-    if (o.level) {
-        request.mode = decode::LodMode::Level;
-        request.level = *o.level;
-    } else if (o.tolerance) {
-        request.mode = decode::LodMode::Tolerance;
-        request.tolerance = parseTolerance(*o.tolerance, "--tolerance").absolute(diagonal);
-    } else if (o.faces) {
-        request.mode = decode::LodMode::Faces;
-        request.faces = *o.faces;
-    }
+    const decode::LodRequest request = lodRequest(o.lod, diagonal);
     decode::DecodeOptions options;
     options.adaptive = !o.uniform;
     options.charts = uv;
     decode::LodDecoder decoder;
-    if (format::Status s = decoder.prepare(file, request, options); !s.ok()) {
-        if (s.code == format::StatusCode::BadRequest || s.code == format::StatusCode::LimitExceeded)
-            throwMeshError(o.input + ": " + s.message);
-        throwParseError(o.input, describeStatus(s));
-    }
+    prepareLod(decoder, file, request, options, o.input);
     std::size_t faceCount = decoder.triangleCount(), vertexCount = decoder.vertexCount();
     double bound = decoder.errorBound();
     DracoQuantization draco;
@@ -85,16 +70,11 @@ int runDecode(const DecodeCommandOptions& o, const Context& ctx) {
         document.levels.push_back(std::move(level.gltf));
         writeFileBytes(o.output, encodeGltf(document));
     } else {
-        TriangleMesh mesh;
-        std::vector<double> positions(3 * decoder.vertexCount());
-        decoder.writePositions(positions.data());
-        mesh.positions.resize(decoder.vertexCount());
-        for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-            mesh.positions[v] = {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
-        mesh.triangles.resize(decoder.triangleCount());
-        decoder.writeIndices(mesh.triangles.empty() ? nullptr : mesh.triangles.front().data());
+        const TriangleMesh mesh = decodedMesh(decoder);
         if (o.draco) {
-            std::vector<float> xyz(positions.begin(), positions.end());
+            std::vector<float> xyz(3 * mesh.positions.size());
+            for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+                for (int k = 0; k < 3; ++k) xyz[3 * v + std::size_t(k)] = float(mesh.positions[v][k]);
             draco = chooseDracoBits(positionRange(xyz), o.dracoFraction * decoder.errorBound());
             bound += draco.error;
             writeFileBytes(o.output, encodeDrc(mesh, draco.bits));
@@ -131,17 +111,11 @@ void addDecodeCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("input", o->input, "Input .mrm file")->required();
     cmd->add_option("output", o->output, "Output mesh (.obj .ply .off .drc .glb .gltf; glTF with normals)")
         ->required();
-    CLI::Option* level =
-        cmd->add_option("--level", o->level, "Uniform subdivision level j (0 = base complex)");
-    CLI::Option* tolerance =
-        cmd->add_option("--tolerance", o->tolerance,
-                        "Smallest prefix whose bound meets this: absolute, or % of the diagonal");
-    CLI::Option* faces =
-        cmd->add_option("--faces", o->faces, "Largest checkpoint with at most this many faces");
+    const auto [level, tolerance, faces] = addLodOptions(*cmd, o->lod);
     CLI::Option* bytes =
         cmd->add_option("--bytes", o->bytes, "Decode only the first N bytes (a partial stream)");
-    level->excludes(tolerance, faces, bytes);
-    tolerance->excludes(faces, bytes);
+    level->excludes(bytes);
+    tolerance->excludes(bytes);
     faces->excludes(bytes);
     cmd->add_flag("--uniform", o->uniform,
                   "Write the uniform mesh of the deepest level instead of the adaptive one");

@@ -1,6 +1,7 @@
 // The .mrm side of the CLI: reading files, describing their status and checkpoints.
 #include "cli/MrmInput.h"
 
+#include "cli/Tolerance.h"
 #include "convert/MeshIO.h"
 #include "format/MrmReader.h"
 #include "mesh/Error.h"
@@ -62,6 +63,55 @@ nlohmann::json checkpointsJson(const format::Vector<format::Checkpoint>& checkpo
                         {"level", c.level == format::kNoLevel ? -1 : int(c.level)},
                         {"error_bound", c.errorBound}});
     return list;
+}
+
+std::array<CLI::Option*, 3> addLodOptions(CLI::App& cmd, LodChoice& choice) {
+    CLI::Option* level =
+        cmd.add_option("--level", choice.level, "Uniform subdivision level j (0 = base complex)");
+    CLI::Option* tolerance =
+        cmd.add_option("--tolerance", choice.tolerance,
+                       "Smallest prefix whose bound meets this: absolute, or % of the diagonal");
+    CLI::Option* faces =
+        cmd.add_option("--faces", choice.faces, "Largest checkpoint with at most this many faces");
+    level->excludes(tolerance, faces);
+    tolerance->excludes(faces);
+    return {level, tolerance, faces};
+}
+
+decode::LodRequest lodRequest(const LodChoice& choice, double diagonal) {
+    decode::LodRequest request;
+    if (choice.level) {
+        request.mode = decode::LodMode::Level;
+        request.level = *choice.level;
+    } else if (choice.tolerance) {
+        request.mode = decode::LodMode::Tolerance;
+        request.tolerance = parseTolerance(*choice.tolerance, "--tolerance").absolute(diagonal);
+    } else if (choice.faces) {
+        request.mode = decode::LodMode::Faces;
+        request.faces = *choice.faces;
+    }
+    return request;
+}
+
+void prepareLod(decode::LodDecoder& decoder, const format::MrmFile& file, const decode::LodRequest& request,
+                const decode::DecodeOptions& options, const std::string& path) {
+    if (format::Status s = decoder.prepare(file, request, options); !s.ok()) {
+        if (s.code == format::StatusCode::BadRequest || s.code == format::StatusCode::LimitExceeded)
+            throwMeshError(path + ": " + s.message);
+        throwParseError(path, describeStatus(s));
+    }
+}
+
+TriangleMesh decodedMesh(const decode::LodDecoder& decoder) {
+    TriangleMesh mesh;
+    std::vector<double> positions(3 * decoder.vertexCount());
+    decoder.writePositions(positions.data());
+    mesh.positions.resize(decoder.vertexCount());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        mesh.positions[v] = {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
+    mesh.triangles.resize(decoder.triangleCount());
+    decoder.writeIndices(mesh.triangles.empty() ? nullptr : mesh.triangles.front().data());
+    return mesh;
 }
 
 double diagonalOf(const format::Header& h) {

@@ -1,5 +1,6 @@
 // mrmesh remesh IN OUT: Eck et al. §3-7, a subdivision-connectivity remesh within ε1.
 #include "cli/Command.h"
+#include "cli/DebugStages.h"
 #include "cli/EncoderInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
@@ -29,48 +30,13 @@ struct RemeshCommandOptions {
     std::string statsPath, debugDir;
 };
 
-// A mesh plus polylines (each becomes a chain of extra vertices joined by coloured edges).
-ColoredMesh withPolylines(const TriangleMesh& mesh, const std::vector<Rgb>& faceColors,
-                          const std::vector<std::vector<Vec3>>& polylines) {
-    ColoredMesh c;
-    c.mesh = mesh;
-    c.faceColors = faceColors;
-    for (const auto& line : polylines) {
-        VertexId first = VertexId(c.mesh.positions.size());
-        c.mesh.positions.insert(c.mesh.positions.end(), line.begin(), line.end());
-        for (std::size_t i = 1; i < line.size(); ++i) {
-            c.edges.push_back({VertexId(first + i - 1), VertexId(first + i)});
-            c.edgeColors.push_back({20, 20, 20});
-        }
-    }
-    return c;
-}
-
 void writeDebugStages(const std::string& dir, const RemeshResult& r) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throwIoError(dir, "cannot create directory: " + ec.message());
-    auto out = [&](const char* name, const ColoredMesh& c) {
-        writeFileBytes((fs::path(dir) / name).string(), encodeColoredPly(c));
-    };
-    const BaseComplexBuild& b = r.base;
-    std::vector<Rgb> tileColors;
-    for (std::uint32_t t : b.tileOfFace) tileColors.push_back(paletteColor(t));
-    out("1b_tiles.ply", withPolylines(b.tiling.mesh, tileColors, {}));
-    out("1c_initial_paths.ply", withPolylines(b.tiling.mesh, tileColors, b.initialPaths));
-    const Parametrization& rho = b.parametrization;
-    std::vector<Rgb> regionColors;
-    for (std::uint32_t f : rho.baseFaceOfFace) regionColors.push_back(paletteColor(f));
-    out("1d_straightened.ply", withPolylines(rho.mesh, regionColors, b.straightenedPaths));
-    std::vector<Rgb> baseColors;
-    for (std::uint32_t f = 0; f < b.baseMesh.triangles.size(); ++f) baseColors.push_back(paletteColor(f));
-    out("1e_base_mesh.ply", withPolylines(b.baseMesh, baseColors, {}));
-    std::vector<Rgb> remeshColors;
-    const int shift = 2 * r.remesh.level();
-    for (std::size_t t = 0; t < r.remesh.mesh.triangles.size(); ++t)
-        remeshColors.push_back(paletteColor(std::uint32_t(t >> shift)));
-    out("1f_remesh.ply", withPolylines(r.remesh.mesh, remeshColors, {}));
+    for (const DebugStage& stage : debugStages(r))
+        writeFileBytes((fs::path(dir) / stage.file).string(), encodeColoredPly(stage.mesh));
 }
 
 int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {

@@ -4,6 +4,7 @@
 
 #include "mesh/TriangleMesh.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,6 +17,16 @@ struct ImportedMesh {
     std::uint64_t facesRead = 0;    // faces as stored (polygons count once)
     std::string format;             // e.g. "obj", "ply binary_little_endian", "glb", "drc"
     std::vector<std::string> notes; // what was ignored or converted, for the report
+
+    // For viewing only (`mrmesh render`), from PLY files that carry them, such as the stages of
+    // `mrmesh remesh --debug-dir`; empty otherwise, and ignored by everything that processes
+    // the mesh (the notes still report them as ignored). faceColors: one per triangle (a
+    // polygon's colour on each of its fan triangles), when the face element has red, green
+    // and blue. edges: the "edge" element's vertex1-vertex2 segments that name existing
+    // vertices; edgeColors one per edge when the edge element has red, green and blue.
+    std::vector<std::array<std::uint8_t, 3>> faceColors;
+    std::vector<std::array<VertexId, 2>> edges;
+    std::vector<std::array<std::uint8_t, 3>> edgeColors;
 };
 
 } // namespace mrmesh

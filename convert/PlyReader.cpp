@@ -10,6 +10,10 @@
 #include "convert/MeshIO.h"
 #include "convert/TextScanner.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -82,8 +86,14 @@ std::int64_t loadInt(PlyType t, const std::uint8_t* p, bool be) {
     return std::int64_t(loadDouble(t, p, be));
 }
 
-// What the reader does with a property.
-enum class Role { Skip, X, Y, Z, FaceIndices };
+// What the reader does with a property. Red, Green, Blue: of a face or edge; Vertex1, Vertex2:
+// of an edge.
+enum class Role { Skip, X, Y, Z, FaceIndices, Red, Green, Blue, Vertex1, Vertex2 };
+constexpr std::size_t kRoleCount = 10;
+
+bool isCoordinate(Role r) {
+    return r == Role::X || r == Role::Y || r == Role::Z;
+}
 
 struct PlyProperty {
     std::string name;
@@ -122,6 +132,21 @@ struct PlyHeader {
     std::size_t dataOffset = 0;
     std::uint64_t dataLine = 0; // line of the first data record (ascii)
     int vertexElement = -1, faceElement = -1;
+    int edgeElement = -1; // the first element named "edge"
+
+    bool hasRoles(int element, std::initializer_list<Role> roles) const {
+        if (element < 0) return false;
+        for (Role r : roles) {
+            bool found = false;
+            for (const PlyProperty& p : elements[std::size_t(element)].properties)
+                found = found || p.role == r;
+            if (!found) return false;
+        }
+        return true;
+    }
+    bool faceColors() const { return hasRoles(faceElement, {Role::Red, Role::Green, Role::Blue}); }
+    bool edges() const { return hasRoles(edgeElement, {Role::Vertex1, Role::Vertex2}); }
+    bool edgeColors() const { return edges() && hasRoles(edgeElement, {Role::Red, Role::Green, Role::Blue}); }
 };
 
 std::vector<std::string_view> splitLine(std::string_view line) {
@@ -172,6 +197,7 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
                 if (slot >= 0) fail("duplicate element '" + e.name + "'");
                 slot = int(h.elements.size());
             }
+            if (e.name == "edge" && h.edgeElement < 0) h.edgeElement = int(h.elements.size());
             h.elements.push_back(std::move(e));
         } else if (w[0] == "property") {
             if (h.elements.empty()) fail("property before any element");
@@ -206,8 +232,19 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
                 }
             }
             for (const PlyProperty& q : e.properties)
-                if (q.role != Role::Skip && q.role == p.role && p.role != Role::FaceIndices)
-                    fail("duplicate vertex property " + p.name);
+                if (isCoordinate(p.role) && q.role == p.role) fail("duplicate vertex property " + p.name);
+            // Colours and edge ends, read for viewing only: the first scalar of each name counts.
+            const bool isEdge = e.name == "edge" && int(h.elements.size()) - 1 == h.edgeElement;
+            if (!p.isList && (e.name == "face" || isEdge)) {
+                Role r = p.name == "red" ? Role::Red
+                                         : (p.name == "green" ? Role::Green
+                                                              : (p.name == "blue" ? Role::Blue : Role::Skip));
+                if (isEdge && p.name == "vertex1") r = Role::Vertex1;
+                if (isEdge && p.name == "vertex2") r = Role::Vertex2;
+                for (const PlyProperty& q : e.properties)
+                    if (q.role == r) r = Role::Skip;
+                p.role = r;
+            }
             e.properties.push_back(std::move(p));
         } else {
             fail("unknown header line '" + TextScanner::show(w[0]) + "'");
@@ -224,7 +261,41 @@ struct ReadState {
     const PlyHeader& header;
     std::vector<VertexId> corners;
     std::uint64_t degenerateFaces = 0;
+    std::uint64_t droppedEdges = 0;
+    std::array<double, kRoleCount> record{}; // the values of the record being read, by role
+    const bool faceColors = header.faceColors(), edges = header.edges(), edgeColors = header.edgeColors();
+
+    void startRecord() { record.fill(0); }
+    // After each face or edge record: its colour and segment, for the viewer.
+    void finishRecord(bool isFace, bool isEdge, const PlyProperty* colorType) {
+        if (isFace && faceColors) out.faceColors.resize(out.mesh.triangles.size(), color(colorType));
+        if (!isEdge || !edges) return;
+        const double a = record[std::size_t(Role::Vertex1)], b = record[std::size_t(Role::Vertex2)];
+        const double n = double(out.mesh.positions.size());
+        if (!(a >= 0 && a < n && b >= 0 && b < n) || a != std::floor(a) || b != std::floor(b)) {
+            ++droppedEdges;
+            return;
+        }
+        out.edges.push_back({VertexId(a), VertexId(b)});
+        if (edgeColors) out.edgeColors.push_back(color(colorType));
+    }
+    // Integer channels are bytes (clamped); float channels are 0..1.
+    std::array<std::uint8_t, 3> color(const PlyProperty* type) const {
+        std::array<std::uint8_t, 3> c{};
+        const bool unit = type && !plyTypeIsInteger(type->valueType);
+        for (int k = 0; k < 3; ++k) {
+            double v = record[std::size_t(Role::Red) + std::size_t(k)] * (unit ? 255.0 : 1.0);
+            c[std::size_t(k)] = std::uint8_t(std::lround(std::isfinite(v) ? std::clamp(v, 0.0, 255.0) : 0.0));
+        }
+        return c;
+    }
 };
+
+const PlyProperty* redProperty(const PlyElement& e) {
+    for (const PlyProperty& p : e.properties)
+        if (p.role == Role::Red) return &p;
+    return nullptr;
+}
 
 void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::string& name) {
     bool ascii = h.encoding == PlyEncoding::Ascii;
@@ -257,20 +328,26 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
     for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
         const PlyElement& e = h.elements[ei];
         bool isVertex = int(ei) == h.vertexElement, isFace = int(ei) == h.faceElement;
-        if (!isVertex && !isFace && e.allScalar()) {
+        bool isEdge = int(ei) == h.edgeElement && h.edges();
+        const PlyProperty* colorType = redProperty(e);
+        if (!isVertex && !isFace && !isEdge && e.allScalar()) {
             // The count was checked against the file size, so this product cannot overflow.
             in.skip(e.count * e.minBinaryRecordBytes(), ("element " + e.name).c_str());
             continue;
         }
         if (e.properties.empty()) continue;
         for (std::uint64_t r = 0; r < e.count; ++r) {
+            s.startRecord();
             for (const PlyProperty& p : e.properties) {
                 if (!p.isList) {
                     std::size_t size = plyTypeSize(p.valueType);
                     in.require(size, "record");
                     if (p.role != Role::Skip) {
                         double v = loadDouble(p.valueType, bytes.data() + in.offset(), be);
-                        positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                        if (isCoordinate(p.role))
+                            positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                        else
+                            s.record[std::size_t(p.role)] = v;
                     }
                     in.skip(size, "record");
                     continue;
@@ -302,6 +379,7 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
                 else
                     appendFan(s.out.mesh.triangles, s.corners);
             }
+            s.finishRecord(isFace, isEdge, colorType);
         }
     }
     if (!in.atEnd())
@@ -318,12 +396,17 @@ void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, Rea
     for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
         const PlyElement& e = h.elements[ei];
         if (e.properties.empty()) continue;
+        const bool isFace = int(ei) == h.faceElement, isEdge = int(ei) == h.edgeElement && h.edges();
+        const PlyProperty* colorType = redProperty(e);
         for (std::uint64_t r = 0; r < e.count; ++r) {
+            s.startRecord();
             for (const PlyProperty& p : e.properties) {
                 if (!p.isList) {
                     double v = in.parseDouble(token("property value"), "property value");
-                    if (p.role != Role::Skip)
+                    if (isCoordinate(p.role))
                         positions[r][p.role == Role::X ? 0 : (p.role == Role::Y ? 1 : 2)] = v;
+                    else if (p.role != Role::Skip)
+                        s.record[std::size_t(p.role)] = v;
                     continue;
                 }
                 std::int64_t n = in.parseInt(token("list count"), "list count");
@@ -345,6 +428,7 @@ void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, Rea
                 else
                     appendFan(s.out.mesh.triangles, s.corners);
             }
+            s.finishRecord(isFace, isEdge, colorType);
         }
     }
     if (!in.nextToken().empty()) s.out.notes.push_back("trailing text after the data ignored");
@@ -384,7 +468,7 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
         out.notes.push_back("no 'face' element: the file holds points only");
     }
 
-    ReadState s{out, h, {}, 0};
+    ReadState s{out, h, {}, 0, 0, {}};
     if (h.encoding == PlyEncoding::Ascii)
         readAscii(bytes, name, s);
     else
@@ -398,14 +482,18 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
             ignored.push_back("element " + e.name);
             continue;
         }
+        // Colours are read for viewing only: to the mesh they are still ignored.
         for (const PlyProperty& p : e.properties)
-            if (p.role == Role::Skip) ignored.push_back(e.name + "." + p.name);
+            if (p.role == Role::Skip || p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue)
+                ignored.push_back(e.name + "." + p.name);
     }
     if (!ignored.empty()) {
         std::string note = "ignored:";
         for (const std::string& i : ignored) note += " " + i;
         out.notes.push_back(note);
     }
+    if (s.droppedEdges > 0)
+        out.notes.push_back(std::to_string(s.droppedEdges) + " edges with out-of-range vertices not shown");
     if (s.degenerateFaces > 0)
         out.notes.push_back(std::to_string(s.degenerateFaces) + " faces with fewer than 3 corners ignored");
     if (out.mesh.triangles.size() + s.degenerateFaces != out.facesRead)
