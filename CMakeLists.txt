@@ -41,6 +41,7 @@ add_subdirectory(mesh)
 add_subdirectory(codec/encode)
 add_subdirectory(convert)
 add_subdirectory(measure)
+add_subdirectory(render)
 
 add_subdirectory(cli)
 add_subdirectory(bench)

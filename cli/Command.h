@@ -19,5 +19,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx);
 void addDecodeCommand(CLI::App& app, Context& ctx);
 void addInfoCommand(CLI::App& app, Context& ctx);
 void addExportCommand(CLI::App& app, Context& ctx);
+void addRenderCommand(CLI::App& app, Context& ctx);
+void addSheetCommand(CLI::App& app, Context& ctx);
 
 } // namespace mrmesh::cli

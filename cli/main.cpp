@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     cli::addDecodeCommand(app, ctx);
     cli::addInfoCommand(app, ctx);
     cli::addExportCommand(app, ctx);
+    cli::addRenderCommand(app, ctx);
+    cli::addSheetCommand(app, ctx);
 
     try {
         app.parse(argc, argv);

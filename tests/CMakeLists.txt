@@ -6,7 +6,7 @@ file(GLOB MRMESH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(mrmesh_tests ${MRMESH_TEST_SOURCES})
 target_include_directories(mrmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrmesh_tests PRIVATE mrmesh_encode mrmesh_decode mrmesh_convert mrmesh_measure mrmesh_mesh doctest::doctest
+target_link_libraries(mrmesh_tests PRIVATE mrmesh_encode mrmesh_decode mrmesh_convert mrmesh_measure mrmesh_render mrmesh_mesh doctest::doctest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(mrmesh_tests PRIVATE
   MRMESH_SHARED_MESHES_DIR="${MRMESH_SHARED_MESHES}"
@@ -37,3 +37,5 @@ add_test(NAME c_api_encode_sample
 set_tests_properties(c_api_encode_sample PROPERTIES FIXTURES_SETUP c_api_sample)
 add_test(NAME c_api_smoke COMMAND mrmesh_c_api_smoke ${CMAKE_CURRENT_BINARY_DIR}/c_api_sample.mrm)
 set_tests_properties(c_api_smoke PROPERTIES FIXTURES_REQUIRED c_api_sample PASS_REGULAR_EXPRESSION "^ok")
+# stb_image (reading back the renderer's PNGs): third-party code, its warnings are not ours.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/support/PngImage.cpp PROPERTIES COMPILE_OPTIONS "-w")
