@@ -195,8 +195,12 @@ int runSheet(const SheetCommandOptions& o, const Context& ctx) {
     const char* stageLetters = "bcdef";
     for (std::size_t s = 0; s < stages.size() && s < 5; ++s) {
         const ColoredMesh& c = stages[s].mesh;
+        // The base mesh is a coarse polyhedron: smooth shading would hide its faces.
+        const render::ShadingMode shading = options.shading;
+        if (s == 3) options.shading = render::ShadingMode::Flat;
         panels.push_back({std::string("(") + stageLetters[s] + ") " + stages[s].title, details[s],
                           draw(c.mesh, c.faceColors, c.edges, c.edgeColors)});
+        options.shading = shading;
     }
     for (int k = 0; k < 3; ++k)
         panels.push_back({lodCaptions[std::size_t(k)].first, lodCaptions[std::size_t(k)].second,

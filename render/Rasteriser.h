@@ -89,7 +89,10 @@ void rasterTriangle(const std::array<ScreenPoint, 3>& v, int width, int height, 
     const double limit = 4.0 * (std::max(width, height) + 16);
     std::array<Snapped, 3> s;
     for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y) || !std::isfinite(v[i].depth)) return;
+        // weight ≤ 0: behind the camera (never for what the camera was fitted to).
+        if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y) || !std::isfinite(v[i].depth) ||
+            !(v[i].weight > 0))
+            return;
         if (std::abs(v[i].x) > limit || std::abs(v[i].y) > limit) return;
         s[i] = {std::int64_t(std::llround(v[i].x * kSubpixel)),
                 std::int64_t(std::llround(v[i].y * kSubpixel))};
@@ -149,7 +152,7 @@ void rasterLine(const ScreenPoint& a, const ScreenPoint& b, double thickness, in
                 F&& plot) {
     const double limit = 4.0 * (std::max(width, height) + 16);
     for (const ScreenPoint* p : {&a, &b})
-        if (!std::isfinite(p->x) || !std::isfinite(p->y) || !std::isfinite(p->depth) ||
+        if (!std::isfinite(p->x) || !std::isfinite(p->y) || !std::isfinite(p->depth) || !(p->weight > 0) ||
             std::abs(p->x) > limit || std::abs(p->y) > limit)
             return;
     const double dx = b.x - a.x, dy = b.y - a.y;

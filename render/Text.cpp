@@ -59,8 +59,8 @@ std::vector<int> codepoints(const std::string& s) {
     return out;
 }
 
-// stb_easy_font draws 1-unit strokes on a grid about 7 units tall for capitals.
-constexpr double kEasyFontUnits = 12;
+// stb_easy_font draws 1-unit strokes: capitals 7 units tall, descenders 2 more.
+constexpr double kEasyFontUnits = 9;
 
 std::string asciiOnly(const std::string& text) {
     std::string a;
@@ -143,6 +143,10 @@ bool haveTrueTypeFont() {
 int drawText(Image& image, int x, int y, const std::string& text, double pixelHeight, Color color) {
     return haveTrueTypeFont() ? trueTypeText(&image, x, y, text, pixelHeight, color)
                               : easyText(&image, x, y, text, pixelHeight, color);
+}
+
+int drawBuiltinText(Image& image, int x, int y, const std::string& text, double pixelHeight, Color color) {
+    return easyText(&image, x, y, text, pixelHeight, color);
 }
 
 int textWidth(const std::string& text, double pixelHeight) {

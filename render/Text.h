@@ -20,4 +20,8 @@ int drawText(Image& image, int x, int y, const std::string& text, double pixelHe
 // The width drawText would draw.
 int textWidth(const std::string& text, double pixelHeight);
 
+// The fallback alone (stb_easy_font, ASCII, other characters as '?'), as drawText uses it
+// without the font file.
+int drawBuiltinText(Image& image, int x, int y, const std::string& text, double pixelHeight, Color color);
+
 } // namespace mrmesh::render

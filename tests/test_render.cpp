@@ -332,6 +332,15 @@ TEST_CASE("renderTextDrawsInk") {
     CHECK(c.x0 >= 4);
     CHECK(c.y0 >= 4);
     CHECK(c.y1 < 4 + 24);
+
+    // Without the font file: stb_easy_font's strokes, as tall as asked.
+    Image builtin(200, 40, {255, 255, 255});
+    CHECK(drawBuiltinText(builtin, 4, 4, "(a) input eps1", 20, {0, 0, 0}) > 40);
+    const Coverage b = coverage(builtin, {255, 255, 255});
+    CHECK(b.count > 50);
+    CHECK(b.x0 >= 4);
+    CHECK(b.y0 >= 4);
+    CHECK(b.y1 < 4 + 24);
 }
 
 TEST_CASE("renderCliWritesAPictureOfTheRequestedSize") {
