@@ -52,7 +52,7 @@ std::string withThousands(std::uint64_t n) {
     return out;
 }
 
-std::string format(const char* fmt, double a, double b = 0) {
+std::string formatted(const char* fmt, double a, double b = 0) {
     char text[128];
     std::snprintf(text, sizeof text, fmt, a, b);
     return text;
@@ -165,7 +165,7 @@ int runSheet(const SheetCommandOptions& o, const Context& ctx) {
         lodMeshes.push_back(decodedMesh(decoder));
         lodCaptions.push_back({std::string("(") + letters[k] + ") level of detail " + std::to_string(k + 1),
                                withThousands(decoder.triangleCount()) + " faces, bound " +
-                                   format("%.2f%%", 100.0 * decoder.errorBound() / diagonal) +
+                                   formatted("%.2f%%", 100.0 * decoder.errorBound() / diagonal) +
                                    " of diagonal"});
     }
 
@@ -191,7 +191,7 @@ int runSheet(const SheetCommandOptions& o, const Context& ctx) {
         withThousands(r.remesh.base.baseMesh.triangles.size()) + " faces",
         "J = " + std::to_string(r.remesh.remesh.level()) + ", " +
             withThousands(r.remesh.remesh.mesh.triangles.size()) + " faces, " + eps + " = " +
-            format("%.2f%%", 100.0 * file.header.epsilon1 / diagonal)};
+            formatted("%.2f%%", 100.0 * file.header.epsilon1 / diagonal)};
     const char* stageLetters = "bcdef";
     for (std::size_t s = 0; s < stages.size() && s < 5; ++s) {
         const ColoredMesh& c = stages[s].mesh;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace mrmesh::render {
 
@@ -31,10 +32,12 @@ std::vector<Vec3> vertexNormals(const TriangleMesh& mesh) {
     return n;
 }
 
-bool parsePositive(std::string_view s, int& out) {
-    if (s.empty() || s.size() > 9) return false;
+// An integer, or INT_MAX for one too long to hold (checkImageSize then names the range).
+bool parseInteger(std::string_view s, int& out) {
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    return ec == std::errc() && end == s.data() + s.size();
+    if (ec == std::errc::result_out_of_range) out = std::numeric_limits<int>::max();
+    return !s.empty() && end == s.data() + s.size() &&
+           (ec == std::errc() || ec == std::errc::result_out_of_range);
 }
 
 } // namespace
@@ -58,8 +61,8 @@ std::array<int, 2> parseImageSize(const std::string& text, const std::string& op
         at = text.find_first_of("xX");
     }
     int w = 0, h = 0;
-    if (at == std::string::npos || !parsePositive(std::string_view(text).substr(0, at), w) ||
-        !parsePositive(std::string_view(text).substr(at + sepLength), h))
+    if (at == std::string::npos || !parseInteger(std::string_view(text).substr(0, at), w) ||
+        !parseInteger(std::string_view(text).substr(at + sepLength), h))
         throw Error(ErrorKind::Usage, optionName + ": '" + text.substr(0, 80) +
                                           "' is not WIDTHxHEIGHT in pixels, e.g. 800x600");
     checkImageSize(w, h, optionName);
