@@ -1,4 +1,4 @@
-// The stages of building the base complex and the remesh (Eck et al. §3-5, Colour Plate 1
+// The stages of building the base complex and the remesh (Eck et al. §5-7, Colour Plate 1
 // (b)-(f)) as coloured meshes for a person to look at: what `remesh --debug-dir` writes as PLY
 // files and what `sheet` renders into its panels, coloured the same way for both.
 #pragma once

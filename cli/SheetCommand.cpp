@@ -235,9 +235,11 @@ void addSheetCommand(CLI::App& app, Context& ctx) {
         ->default_str("0.5%");
     cmd->add_option("--eps2", o->eps2, "Compression tolerance: absolute, or % of the diagonal")
         ->default_str("0.7%");
-    cmd->add_option("--lods", o->lods,
-                    "Three tolerances a,b,c for panels (g)-(i) (absolute or %); default: the checkpoints a "
-                    "third, two thirds and all the way through the stream");
+    cmd->add_option(
+        "--lods", o->lods,
+        "Three tolerances a,b,c for panels (g)-(i) (absolute or %); default: the first checkpoint "
+        "with coefficients, the last, and the one whose face count is nearest the geometric "
+        "mean of theirs");
     cmd->add_option("--size", o->size,
                     "Size of one panel WIDTHxHEIGHT (caption included); the sheet is 3x3 panels")
         ->default_str("480x400");

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds build/mrmesh, and runs the main job on the sample mesh in
 # data/: encode it as .mrm (remesh within 0.5% of its diagonal, wavelet compression within a
-# further 0.5%), describe the file, decode three levels of detail from it, and measure the
-# finest against the input independently. Everything goes to out/.
+# further 0.5%), describe the file, decode three levels of detail from it, measure the finest
+# against the input independently, and draw the contact sheet of the pipeline (Colour Plate 1 of
+# Eck et al.). Everything goes to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,4 +17,5 @@ mkdir -p out
 ./build/mrmesh decode out/spot.mrm out/spot_2pct.ply --tolerance 2%
 ./build/mrmesh decode out/spot.mrm out/spot_full.ply
 ./build/mrmesh compare data/spot.obj out/spot_full.ply --samples 200000
-echo "wrote out/spot.mrm, its statistics out/spot_encode.json and three levels of detail out/spot_{base,2pct,full}.ply"
+./build/mrmesh sheet data/spot.obj out/spot_sheet.png --eps1 0.5% --eps2 0.5% --view=-140,20
+echo "wrote out/spot.mrm, its statistics out/spot_encode.json and three levels of detail out/spot_{base,2pct,full}.ply and the contact sheet out/spot_sheet.png"
