@@ -5,11 +5,13 @@
 #include "cli/MrmInput.h"
 #include "cli/PictureOptions.h"
 #include "convert/MeshIO.h"
+#include "mesh/DescribeVertex.h"
 #include "mesh/Error.h"
 #include "render/Renderer.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -63,6 +65,14 @@ int runRender(const RenderCommandOptions& o, const Context& ctx) {
         in = readMeshFile(o.input);
     }
     if (in.mesh.triangles.empty()) throwMeshError(o.input + ": nothing to render (no triangles)");
+    // As every other command refuses them: a picture that silently leaves out the faces of a NaN
+    // vertex would look like a correct one.
+    for (const Triangle& t : in.mesh.triangles)
+        for (VertexId v : t) {
+            const Vec3& p = in.mesh.positions[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                throwMeshError(o.input + ": " + describeVertex(v, p) + " has a non-finite coordinate");
+        }
     render::Scene scene;
     scene.mesh = &in.mesh;
     scene.faceColors = in.faceColors;

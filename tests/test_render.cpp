@@ -17,6 +17,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
@@ -463,4 +465,17 @@ TEST_CASE("sheetCliWritesNineNonEmptyPanels") {
         CHECK(ink > 1500);
         CHECK(caption > 50);
     }
+}
+
+TEST_CASE("renderCliRefusesNonFiniteCoordinatesWithExitCode1") {
+    const auto dir = scratch();
+    const auto in = dir / "nan.obj";
+    {
+        std::ofstream f(in);
+        f << "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 2 4 3\nf 1 2 3\n";
+    }
+    const test::CliResult r = runCli({"render", in.string(), (dir / "nan.png").string()});
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("non-finite") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "nan.png"));
 }
