@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_MESHES = ["bunny.ply", "fertility.off", "spot.obj", "horse.ply"]
 TARGET_PSNR = [50, 55, 60, 65]
+LARGE = 10000  # triangles: outputs this large enter the median decode speeds
 
 # Sweeps: (full, --quick). eps2 is small so that the checkpoints reach the remesh's own error.
 SWEEPS = {
@@ -308,15 +309,23 @@ def summary(entry):
 
 
 def decode_speed(entry):
-    """Per method, the output with the most triangles (the largest file among equals): decode ns per triangle (CLI to .ply and in-process)."""
+    """Per method, the output with the most triangles (the largest file among equals): decode ns
+    per triangle (CLI to .ply and in-process).
+    Also the median ns per triangle over the method's outputs of at least LARGE triangles, where
+    fixed costs (process start, headers) no longer dominate: less exposed to one noisy run."""
     rows = []
+    median = lambda v: sorted(v)[len(v) // 2] if v else None
     for m in METHODS:
         pts = [p for p in entry["points"] if p["method"] == m]
         if pts:
             p = max(pts, key=lambda p: (p["faces"], p["bytes"]))  # the finest setting
+            large = [q for q in pts if q["faces"] >= LARGE]
             rows.append({"method": m, "params": p["params"], "faces": p["faces"], "bytes": p["bytes"],
                          "cli_ms": 1e3 * p["decode_cli_s"], "cli_ns_per_tri": 1e9 * p["decode_cli_s"] / p["faces"],
-                         "inproc_ms": p["decode_inproc_ms"], "inproc_ns_per_tri": 1e6 * p["decode_inproc_ms"] / p["faces"]})
+                         "inproc_ms": p["decode_inproc_ms"], "inproc_ns_per_tri": 1e6 * p["decode_inproc_ms"] / p["faces"],
+                         "large_outputs": len(large),
+                         "median_cli_ns_per_tri": median([1e9 * q["decode_cli_s"] / q["faces"] for q in large]),
+                         "median_inproc_ns_per_tri": median([1e6 * q["decode_inproc_ms"] / q["faces"] for q in large])})
     return rows
 
 
@@ -369,7 +378,7 @@ def plot(entry, images):
         ax.set_ylabel(ylabel)
         ax.set_title(f"{entry['mesh']} ({entry['faces']:,} faces): rate–distortion")
         ax.grid(True, which="major", alpha=0.3)
-        ax.legend(fontsize=7.5, loc="lower right" if key == "psnr" else "upper right")
+        ax.legend(fontsize=7.5, loc="upper left" if key == "psnr" else "lower left")
         fig.tight_layout()
         fig.savefig(os.path.join(images, f"rd-{stem}-{fname}.png"))
         plt.close(fig)
@@ -418,12 +427,17 @@ def write_results_md(res, path):
         for row in summary(e):
             ratio = f"{row['ratio']:.2f}" if row["ratio"] else "—"
             L.append(f"| {row['psnr']} dB | " + " | ".join(fmt_bytes(row[m]) for m in METHODS) + f" | {ratio} |")
-        L += ["", "Decode speed, output with the most triangles per method:", "",
-              "| method | setting | triangles | bytes | CLI ms | CLI ns/tri | in-process ms | in-process ns/tri |",
-              "|---|---|---|---|---|---|---|---|"]
+        L += ["", f"Decode speed: the output with the most triangles per method, and the median over the method's outputs "
+              f"of at least {LARGE:,} triangles:", "",
+              "| method | finest setting | triangles | bytes | CLI ms | CLI ns/tri | in-process ms | in-process ns/tri | "
+              f"outputs ≥ {LARGE:,} tri | median CLI ns/tri | median in-process ns/tri |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        opt = lambda v: f"{v:.0f}" if v is not None else "—"
         for r in decode_speed(e):
-            L.append(f"| {LABELS[r['method']]} | {json.dumps(r['params'])} | {r['faces']:,} | {r['bytes']:,} | {r['cli_ms']:.1f} | "
-                     f"{r['cli_ns_per_tri']:.0f} | {r['inproc_ms']:.2f} | {r['inproc_ns_per_tri']:.0f} |")
+            setting = ", ".join(f"{k} {v}" for k, v in r["params"].items())
+            L.append(f"| {LABELS[r['method']]} | {setting} | {r['faces']:,} | {r['bytes']:,} | {r['cli_ms']:.1f} | "
+                     f"{r['cli_ns_per_tri']:.0f} | {r['inproc_ms']:.2f} | {r['inproc_ns_per_tri']:.0f} | {r['large_outputs']} | "
+                     f"{opt(r['median_cli_ns_per_tri'])} | {opt(r['median_inproc_ns_per_tri'])} |")
         L += ["", "Every point:", "",
               "| curve | setting | bytes | faces | Hausdorff (% diag) | RMS (% diag) | PSNR dB | bound (% diag) | encode s | decode CLI ms | decode in-process ms |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
