@@ -304,6 +304,10 @@ def summary(entry):
         peers = [row[m][0] for m in METHODS[1:] if row[m][0] is not None]
         row["best_peer"] = min(peers) if peers else None
         row["ratio"] = row["mrmesh"][0] / row["best_peer"] if row["mrmesh"][0] and row["best_peer"] else None
+        # A bound on either side (no extrapolation below a method's smallest output) makes the ratio one too.
+        peer_bound = any(row[m][0] == row["best_peer"] and row[m][1] for m in METHODS[1:])
+        row["ratio_is"] = "≥" if peer_bound and not row["mrmesh"][1] else "≤" if row["mrmesh"][1] and not peer_bound else \
+            "~" if row["mrmesh"][1] else ""
         rows.append(row)
     return rows
 
@@ -425,7 +429,7 @@ def write_results_md(res, path):
               "| PSNR | " + " | ".join(LABELS[m] for m in METHODS) + " | mrmesh / best peer |",
               "|---|" + "---|" * (len(METHODS) + 1)]
         for row in summary(e):
-            ratio = f"{row['ratio']:.2f}" if row["ratio"] else "—"
+            ratio = f"{row['ratio_is']} {row['ratio']:.2f}".strip() if row["ratio"] else "—"
             L.append(f"| {row['psnr']} dB | " + " | ".join(fmt_bytes(row[m]) for m in METHODS) + f" | {ratio} |")
         L += ["", f"Decode speed: the output with the most triangles per method, and the median over the method's outputs "
               f"of at least {LARGE:,} triangles:", "",
@@ -451,6 +455,40 @@ def write_results_md(res, path):
     open(path, "w").write("\n".join(L) + "\n")
 
 
+def docs_tables(res):
+    """The summary tables of docs/benchmarks.md, regenerated with every run."""
+    L = ["| mesh | PSNR | " + " | ".join(LABELS[m] for m in METHODS) + " | best peer | mrmesh / best peer | ≤ ½ (target) |",
+         "|---|---|" + "---|" * (len(METHODS) + 3)]
+    for name, e in res["meshes"].items():
+        for row in e["summary"]:
+            peer = min((m for m in METHODS[1:] if row[m][0] is not None), key=lambda m: row[m][0], default=None)
+            ratio = f"{row['ratio_is']} {row['ratio']:.2f}".strip() if row["ratio"] else "—"
+            met = "—" if not row["ratio"] else ("yes" if row["ratio"] <= 0.5 else "no")
+            L.append(f"| {name} | {row['psnr']} dB | " + " | ".join(fmt_bytes(row[m]) for m in METHODS) +
+                     f" | {LABELS[peer] if peer else '—'} | {ratio} | {met} |")
+    L += ["", "Decode time per triangle of each method's finest output (most triangles; the largest file among equals), "
+          "CLI wall time to .ply (best of 3, process start included) and in-process (best of 5):", "",
+          "| mesh | method | finest setting | triangles | CLI ns/tri | in-process ns/tri |", "|---|---|---|---|---|---|"]
+    for name, e in res["meshes"].items():
+        for r in e["decode_speed"]:
+            setting = ", ".join(f"{k} {v}" for k, v in r["params"].items() if k != "eps2")
+            L.append(f"| {name} | {LABELS[r['method']]} | {setting} | {r['faces']:,} | {r['cli_ns_per_tri']:.0f} | "
+                     f"{r['inproc_ns_per_tri']:.0f} |")
+    return "\n".join(L)
+
+
+def update_docs(res):
+    """Replaces the text between the markers of docs/benchmarks.md, when the file has them."""
+    path = os.path.join(ROOT, "docs", "benchmarks.md")
+    begin, end = "<!-- bench/peers/run.py: begin -->", "<!-- bench/peers/run.py: end -->"
+    if not os.path.exists(path):
+        return
+    text = open(path).read()
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        open(path, "w").write(head + begin + "\n" + docs_tables(res) + "\n" + end + rest.split(end, 1)[1])
+
+
 def finish(res, out):
     spreads = sorted(p["seed_spread_hausdorff"] for e in res["meshes"].values() for p in e["points"])
     res["max_spread_hausdorff"] = spreads[-1] if spreads else 0
@@ -465,6 +503,8 @@ def finish(res, out):
     for e in res["meshes"].values():
         plot(e, images)
     write_results_md(res, os.path.join(out, "RESULTS.md"))
+    if out == HERE:
+        update_docs(res)
 
 
 def main():
