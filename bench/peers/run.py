@@ -72,10 +72,12 @@ class Tools:
     def __init__(self, args):
         self.mrmesh = os.path.abspath(args.mrmesh)
         self.peer_decode = os.path.abspath(args.peer_decode)
+        self.decode_speed = os.path.join(os.path.dirname(self.peer_decode), "decode-speed")
         self.gltfpack = os.path.join(HERE, "node_modules", ".bin", "gltfpack")
         self.meshopt_decode = os.path.join(HERE, "meshopt-decode.mjs")
         for path, hint in [(self.mrmesh, "build mrmesh (cmake --build build)"),
                            (self.peer_decode, "build bench/peer-decode (cmake --build build)"),
+                           (self.decode_speed, "build bench/decode-speed (cmake --build build)"),
                            (self.gltfpack, "run scripts/setup-bench.sh (npm ci in bench/peers)")]:
             if not os.access(path, os.X_OK):
                 fail(f"{path} not found: {hint}")
@@ -260,6 +262,37 @@ def bench_mesh(tools, path, sweeps):
         entry["points"] += simplify_draco_points(tools, path, obj, work, sweeps["ratios"], sweeps["simplify_draco_qp"])
         entry["points"] += simplify_meshopt_points(tools, path, obj, work, sweeps["meshopt_ratios"], sweeps["meshopt_vp"])
     return entry
+
+
+def speed_pass(tools, path, repetitions):
+    """Decode speed with more repetitions than the sweep affords, on three files of one mesh:
+    mrmesh's whole file at eps1 0.5% (eps2 0.01%), Draco qp 14 of the original, and meshopt
+    (-cc -vp 14, no simplification); plus build/bench/decode-speed, which times Draco on the very
+    mesh mrmesh decodes (same triangles, so per-triangle speeds compare like with like)."""
+    with tempfile.TemporaryDirectory() as work:
+        ply, obj, _ = prepare_inputs(tools, path, work)
+        mrm, drc, glb = (os.path.join(work, f) for f in ("m.mrm", "d.drc", "c.glb"))
+        run([tools.mrmesh, "encode", path, mrm, "--eps1", "0.5%", "--eps2", SWEEPS["eps2"][0], "--quiet"], "mrmesh encode")
+        run(["draco_encoder", "-i", ply, "-o", drc, "-cl", 10, "-qp", 14], "draco_encoder")
+        gltfpack(tools, obj, glb, 1.0, ["-cc", "-vp", 14])
+        out = os.path.join(work, "out.ply")
+        rows = []
+        for name, f, cli in [("mrmesh ε1 0.5%", mrm, [tools.mrmesh, "decode", mrm, out, "--quiet"]),
+                             ("Draco qp 14", drc, ["draco_decoder", "-i", drc, "-o", out]),
+                             ("meshopt -vp 14", glb, ["node", tools.meshopt_decode, glb, out, repetitions])]:
+            cli_s = best_wall(cli, max(3, repetitions // 2))
+            if f == glb:
+                d = json.loads(run(cli, "meshopt-decode.mjs")[0])
+                tri, ms = d["triangles"], d["decode_ms"]
+            else:
+                d = json.loads(run([tools.peer_decode, f, repetitions], "peer-decode")[0])
+                tri, ms = d["triangles"], d["ms"]
+            rows.append({"file": name, "bytes": os.path.getsize(f), "triangles": tri, "cli_ms": 1e3 * cli_s,
+                         "cli_ns_per_tri": 1e9 * cli_s / tri, "inproc_ms": ms, "inproc_ns_per_tri": 1e6 * ms / tri})
+        same = json.loads(run([tools.decode_speed, mrm, repetitions], "decode-speed")[0])
+        adaptive = next(m for m in same["modes"] if m["name"].startswith("adaptive"))
+    progress(f"  speed: " + "; ".join(f"{r['file']} {r['inproc_ns_per_tri']:.0f} ns/tri" for r in rows))
+    return {"repetitions": repetitions, "rows": rows, "same_mesh": adaptive}
 
 
 # --- analysis ----------------------------------------------------------------------------------
@@ -452,6 +485,7 @@ def write_results_md(res, path):
                      f"{100 * p['rms_fraction']:.5f} | {p['psnr']:.2f} | {bound} | {p['encode_s']:.2f} | "
                      f"{1e3 * p['decode_cli_s']:.1f} | {p['decode_inproc_ms']:.2f} |")
         L.append("")
+    L += speed_table(res)
     open(path, "w").write("\n".join(L) + "\n")
 
 
@@ -474,7 +508,26 @@ def docs_tables(res):
             setting = ", ".join(f"{k} {v}" for k, v in r["params"].items() if k != "eps2")
             L.append(f"| {name} | {LABELS[r['method']]} | {setting} | {r['faces']:,} | {r['cli_ns_per_tri']:.0f} | "
                      f"{r['inproc_ns_per_tri']:.0f} |")
+    L += [""] + speed_table(res)
     return "\n".join(L)
+
+
+def speed_table(res):
+    if not res.get("speed"):
+        return []
+    reps = next(iter(res["speed"].values()))["repetitions"]
+    L = [f"Decode speed pass: in-process best of {reps}, CLI (to .ply, process start included) best of "
+         f"{max(3, reps // 2)}. The last row per mesh is build/bench/decode-speed: mrmesh's whole file (with normals) "
+         "against Draco (qp 14) decoding the very mesh mrmesh decodes to.", "",
+         "| mesh | file | bytes | triangles | CLI ms | CLI ns/tri | in-process ms | in-process ns/tri |", "|---|---|---|---|---|---|---|---|"]
+    for name, sp in res["speed"].items():
+        for r in sp["rows"]:
+            L.append(f"| {name} | {r['file']} | {r['bytes']:,} | {r['triangles']:,} | {r['cli_ms']:.1f} | {r['cli_ns_per_tri']:.0f} | "
+                     f"{r['inproc_ms']:.2f} | {r['inproc_ns_per_tri']:.0f} |")
+        a = sp["same_mesh"]
+        L.append(f"| {name} | mrmesh / Draco on the same mesh (decode-speed) | | {a['triangles']:,} | | | "
+                 f"{a['ms']:.2f} / {a['draco_ms']:.2f} | {1e6 * a['ms'] / a['triangles']:.0f} / {1e6 * a['draco_ms'] / a['triangles']:.0f} |")
+    return L
 
 
 def update_docs(res):
@@ -519,6 +572,9 @@ def main():
     ap.add_argument("--out", default=HERE)
     ap.add_argument("--fresh", action="store_true", help="drop the meshes already in results.json")
     ap.add_argument("--report-only", action="store_true", help="rewrite RESULTS.md and the plots from results.json")
+    ap.add_argument("--speed-only", action="store_true",
+                    help="only the decode-speed pass (more repetitions) on the meshes given or already in results.json")
+    ap.add_argument("--speed-repetitions", type=int, default=20)
     args = ap.parse_args()
     try:
         import matplotlib  # noqa: F401  (fail before hours of measuring, not after)
@@ -529,7 +585,13 @@ def main():
     tools = Tools(args)
     res.update({"machine": f"{platform.machine()} {os.cpu_count()} cores, {platform.platform()}",
                 "versions": versions(tools), "samples": args.samples})
-    if not args.report_only:
+    if args.speed_only:
+        paths = args.meshes or [e["path"] for e in res["meshes"].values()]
+        for path in paths:
+            progress(os.path.basename(path))
+            res.setdefault("speed", {})[os.path.basename(path)] = speed_pass(tools, os.path.abspath(path),
+                                                                              args.speed_repetitions)
+    elif not args.report_only:
         res["quick"] = args.quick
         sweeps = {k: v[1 if args.quick else 0] for k, v in SWEEPS.items()}
         paths = args.meshes or [os.path.join(args.shared, m) for m in DEFAULT_MESHES]
@@ -539,6 +601,9 @@ def main():
         for path in paths:
             res["meshes"][os.path.basename(path)] = bench_mesh(tools, os.path.abspath(path), sweeps)
             finish(res, args.out)  # after every mesh, so an interrupted run keeps what it measured
+        for path in paths:
+            res.setdefault("speed", {})[os.path.basename(path)] = speed_pass(tools, os.path.abspath(path),
+                                                                              args.speed_repetitions)
     finish(res, args.out)
     progress(f"wrote {results_path}, RESULTS.md and docs/images/rd-*.png")
 
