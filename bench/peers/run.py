@@ -171,7 +171,7 @@ def mrmesh_points(tools, original, work, eps1, eps2):
     out, wall = run([tools.mrmesh, "encode", original, mrm, "--eps1", eps1, "--eps2", eps2, "--stats", stats, "--quiet"])
     if out is None:
         progress(f"  mrmesh eps1 {eps1}: encode failed: {wall}")
-        return [], {"eps1": eps1, "error": wall}
+        return [], {"eps1": eps1, "eps2": eps2, "error": wall}
     s = json.load(open(stats))
     points = []
     for k, c in enumerate(s["checkpoints"]):
@@ -179,7 +179,8 @@ def mrmesh_points(tools, original, work, eps1, eps2):
         cmd = [tools.mrmesh, "decode", mrm, dec, "--bytes", c["bytes"], "--quiet"]
         decode_s = best_wall(cmd)
         inproc = tools.peer_decode_ms(mrm, c["bytes"])
-        points.append(point("mrmesh", f"mrmesh ε1 {eps1}", {"eps1": eps1, "eps2": eps2, "checkpoint": k},
+        curve = f"mrmesh ε1 {eps1}" + (f", ε2 {eps2}" if eps2 != SWEEPS["eps2"][0] else "")
+        points.append(point("mrmesh", curve, {"eps1": eps1, "eps2": eps2, "checkpoint": k},
                             c["bytes"], ply_faces(dec), tools.compare(original, dec), wall, decode_s, inproc["ms"],
                             bound_fraction=c["error_bound"] / s["diagonal"], file_bytes=s["bytes"]))
     progress(f"  mrmesh eps1 {eps1}: {len(points)} checkpoints, {s['bytes']} bytes, best PSNR "
@@ -454,7 +455,7 @@ def write_results_md(res, path):
               f"![PSNR](../../docs/images/rd-{stem}-psnr.png)", "",
               f"Float32 PLY of the input given to Draco: {e['input_psnr_float32'] or float('inf'):.1f} dB against the original.", "",
               "mrmesh files: " + "; ".join(
-                  f"ε1 {f['eps1']}: " + (f"failed ({f['error'][:80]})" if "error" in f else
+                  f"ε1 {f['eps1']}, ε2 {f.get('eps2', '?')}: " + (f"failed ({f['error'][:80]})" if "error" in f else
                                          f"J = {f['level']}, {f['base_faces']} base faces, {f['bytes']:,} bytes, encode {f['encode_s']:.1f} s")
                   for f in e["mrmesh_files"]) + ".", "",
               "Bytes at equal PSNR (Pareto front of each method, log-linear between measured points; ≤: the method's "
@@ -575,6 +576,8 @@ def main():
     ap.add_argument("--speed-only", action="store_true",
                     help="only the decode-speed pass (more repetitions) on the meshes given or already in results.json")
     ap.add_argument("--speed-repetitions", type=int, default=20)
+    ap.add_argument("--mrmesh-only", metavar="EPS1:EPS2", action="append", default=[],
+                    help="only add this mrmesh file's curve to the meshes (kept with their other points)")
     args = ap.parse_args()
     try:
         import matplotlib  # noqa: F401  (fail before hours of measuring, not after)
@@ -591,6 +594,20 @@ def main():
             progress(os.path.basename(path))
             res.setdefault("speed", {})[os.path.basename(path)] = speed_pass(tools, os.path.abspath(path),
                                                                               args.speed_repetitions)
+    elif args.mrmesh_only:
+        # A larger eps2 drops the smallest coefficients of every level: another trade-off of the
+        # same codec, measured as one more curve beside the sweep's.
+        paths = args.meshes or [e["path"] for e in res["meshes"].values()]
+        for path in paths:
+            entry = res["meshes"][os.path.basename(path)]
+            for spec in args.mrmesh_only:
+                eps1, eps2 = spec.split(":")
+                progress(f"{os.path.basename(path)}: mrmesh ε1 {eps1}, ε2 {eps2}")
+                with tempfile.TemporaryDirectory() as work:
+                    pts, info = mrmesh_points(tools, os.path.abspath(path), work, eps1, eps2)
+                entry["points"] = [p for p in entry["points"] if p["curve"] not in {q["curve"] for q in pts}] + pts
+                entry["mrmesh_files"] = [f for f in entry["mrmesh_files"] if (f["eps1"], f.get("eps2")) != (eps1, eps2)] + [info]
+            finish(res, args.out)
     elif not args.report_only:
         res["quick"] = args.quick
         sweeps = {k: v[1 if args.quick else 0] for k, v in SWEEPS.items()}
