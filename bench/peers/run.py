@@ -370,7 +370,7 @@ def decode_speed(entry):
 # --- outputs -----------------------------------------------------------------------------------
 
 STYLE = {"draco": ("tab:orange", "s"), "simplify+draco": ("tab:green", "^"), "simplify+meshopt": ("tab:red", "D")}
-MRMESH_COLOURS = ["tab:blue", "tab:purple", "tab:cyan", "navy"]
+MRMESH_COLOURS = ["tab:blue", "tab:purple", "tab:cyan", "black"]
 
 
 def plot(entry, images):
@@ -383,7 +383,7 @@ def plot(entry, images):
         fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
         value = (lambda p: p["psnr"]) if key == "psnr" else (lambda p: 100 * p["hausdorff_fraction"])
         curves = []
-        for p in entry["points"]:
+        for p in sorted(entry["points"], key=lambda p: p["method"] != "mrmesh"):  # mrmesh's curves first
             if p["curve"] not in curves:
                 curves.append(p["curve"])
         k = 0
