@@ -446,6 +446,7 @@ def write_results_md(res, path):
          "file); CLI decode best of 3 wall runs to .ply; in-process decode best of 5 (`build/bench/peer-decode` for "
          ".mrm and .drc, the meshopt decoder inside node for .glb). The 2 cores are shared with another build: "
          "times are best-of-N and noisy.", "",
+         f"mrmesh curves at ε2 ≠ {SWEEPS['eps2'][0]} come from `--mrmesh-only EPS1:EPS2`, added to the sweep's points.", "",
          f"Largest seed disagreement over all {sum(len(e['points']) for e in res['meshes'].values())} outputs: "
          f"Hausdorff {100 * res['max_spread_hausdorff']:.2f}% (median {100 * res['median_spread_hausdorff']:.2f}%), "
          f"RMS {100 * res['max_spread_rms']:.2f}%.", ""]
