@@ -553,7 +553,8 @@ def finish(res, out):
         e["summary"] = summary(e)
         e["decode_speed"] = decode_speed(e)
     json.dump(res, open(os.path.join(out, "results.json"), "w"), indent=1)
-    images = os.path.join(ROOT, "docs", "images")
+    # The plots go to docs/ only from the real results; a scratch --out keeps its own.
+    images = os.path.join(ROOT, "docs", "images") if out == HERE else out
     os.makedirs(images, exist_ok=True)
     for e in res["meshes"].values():
         plot(e, images)
