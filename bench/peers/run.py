@@ -453,7 +453,7 @@ def write_results_md(res, path):
     for name, e in res["meshes"].items():
         stem = os.path.splitext(name)[0]
         L += [f"## {name} ({e['faces']:,} faces, run {e['date']})", "",
-              f"![PSNR](../../docs/images/rd-{stem}-psnr.png)", "",
+              f"![PSNR](../../docs/images/rd-{stem}-psnr.png)", "", f"![Hausdorff](../../docs/images/rd-{stem}-hausdorff.png)", "",
               f"Float32 PLY of the input given to Draco: {e['input_psnr_float32'] or float('inf'):.1f} dB against the original.", "",
               "mrmesh files: " + "; ".join(
                   f"ε1 {f['eps1']}, ε2 {f.get('eps2', '?')}: " + (f"failed ({f['error'][:80]})" if "error" in f else
