@@ -2,9 +2,10 @@
 //
 // Each surface is sampled (area-uniform random points plus its vertices) and every sample's
 // distance to the other surface is computed exactly (DistanceToSurface: the true minimum over
-// all triangles, not a distance to the other surface's samples). Hence every reported maximum
-// is attained by a real point and is a lower bound of the true one-sided Hausdorff distance;
-// the means and RMS are Monte Carlo estimates of the area-weighted ones.
+// all triangles, not a distance to the other surface's samples). The farthest samples are then
+// refined by a local search to the nearby maximum. Hence every reported maximum is attained by
+// a real point and is a lower bound of the true one-sided Hausdorff distance; the means and
+// RMS are Monte Carlo estimates of the area-weighted ones.
 //
 // Results are a deterministic function of the meshes, the sample count and the seed:
 // the thread count does not change a single bit.
@@ -25,16 +26,23 @@ struct SurfaceDistanceOptions {
     // Vertices are where most meshes' extreme deviations sit (and where a simplified mesh
     // is often exact), so they are measured in addition to the random samples.
     bool includeVertices = true;
+    // The farthest samples of each direction from which a local search climbs to the nearby
+    // maximum of the distance (SurfaceDistance.cpp): it makes the Hausdorff distance of two
+    // seeds agree to rounding wherever both sample the basin of the same maximum. 0: the
+    // plain sampled maximum.
+    std::size_t refinementStarts = 32;
     int threads = 0; // 0: std::thread::hardware_concurrency()
 };
 
 // Distances from the samples of one surface to the other surface.
 struct DirectedSurfaceDistance {
-    double hausdorff = 0;      // max over samples
-    double mean = 0;           // mean over samples
-    double rms = 0;            // sqrt of the mean of squared distances
-    std::uint64_t samples = 0; // area samples + vertex samples
-    Vec3 worstSample;          // the first sample (vertices first, then area samples) at the max
+    double hausdorff = 0;        // max over samples and the refined maxima
+    double sampledHausdorff = 0; // max over the samples alone
+    double mean = 0;             // mean over samples
+    double rms = 0;              // sqrt of the mean of squared distances
+    std::uint64_t samples = 0;   // area samples + vertex samples
+    Vec3 worstSample;            // the point at the max: the first sample there (vertices first, then
+                                 // area samples), or the refined point when the refinement went further
 };
 
 struct SurfaceDistance {

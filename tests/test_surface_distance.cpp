@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 using namespace mrmesh;
@@ -312,4 +313,44 @@ TEST_CASE("distanceToSurfaceIsTheExactPointToTriangleDistance") {
     CHECK(c.point.x == doctest::Approx(0.2));
     CHECK(c.point.y == doctest::Approx(0.3));
     CHECK(c.point.z == doctest::Approx(0.0));
+}
+
+TEST_CASE("hausdorffInsideAFaceIsFoundToRoundingFromFewSamples") {
+    // A is one large triangle; B is the plane around it with a hexagonal hole of circumradius
+    // R centred at c. A point of A is on B unless it lies in the hole, where its distance to B
+    // is its distance to the hexagon's sides: the maximum over A is R cos(pi/6), attained only
+    // at c, inside A's face and far from its vertices. A few thousand samples put the nearest
+    // one a hundredth away; the refinement must climb to c itself, whatever the seed.
+    TriangleMesh a;
+    a.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    a.triangles = {{0, 1, 2}};
+    const Vec3 c{0.3, 0.3, 0};
+    const double R = 0.1, outer = 3.0;
+    TriangleMesh b;
+    for (int i = 0; i < 6; ++i) {
+        const double angle = std::numbers::pi / 3 * i;
+        b.positions.push_back(c + Vec3{R * std::cos(angle), R * std::sin(angle), 0});
+        b.positions.push_back(c + Vec3{outer * std::cos(angle), outer * std::sin(angle), 0});
+    }
+    for (VertexId i = 0; i < 6; ++i) {
+        const VertexId in0 = 2 * i, out0 = 2 * i + 1, in1 = 2 * ((i + 1) % 6), out1 = in1 + 1;
+        b.triangles.push_back({in0, out0, out1});
+        b.triangles.push_back({in0, out1, in1});
+    }
+    const double expected = R * std::cos(std::numbers::pi / 6);
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        CAPTURE(seed);
+        SurfaceDistanceOptions options = withSamples(3000);
+        options.seed = seed;
+        const SurfaceDistance d = measureSurfaceDistance(a, b, options);
+        CHECK(d.aToB.sampledHausdorff < expected);
+        CHECK(d.aToB.sampledHausdorff > 0.5 * expected);
+        CHECK(closeRelative(d.aToB.hausdorff, expected, 1e-9));
+        CHECK(distance(d.aToB.worstSample, c) < 1e-6);
+        options.refinementStarts = 0;
+        const SurfaceDistance plain = measureSurfaceDistance(a, b, options);
+        CHECK(plain.aToB.hausdorff == d.aToB.sampledHausdorff);
+        CHECK(plain.aToB.mean == d.aToB.mean);
+        CHECK(plain.aToB.rms == d.aToB.rms);
+    }
 }
