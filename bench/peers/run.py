@@ -27,10 +27,11 @@ DEFAULT_MESHES = ["bunny.ply", "fertility.off", "spot.obj", "horse.ply"]
 TARGET_PSNR = [50, 55, 60, 65]
 LARGE = 10000  # triangles: outputs this large enter the median decode speeds
 
-# Sweeps: (full, --quick). eps2 is small so that the checkpoints reach the remesh's own error.
+# Sweeps: (full, --quick). eps2 is small against eps1, so that the checkpoints reach the remesh's
+# own error; the coarser --mrmesh-only curves (see bench/peers/RESULTS.md) trade that for bytes.
 SWEEPS = {
     "eps1": (["1%", "0.5%", "0.25%"], ["0.5%"]),
-    "eps2": ("0.01%", "0.01%"),
+    "eps2": ("0.05%", "0.05%"),
     "draco_qp": (list(range(5, 15)), [6, 8, 10, 12, 14]),
     "ratios": ([0.5, 0.25, 0.1, 0.05, 0.025, 0.01], [0.25, 0.05, 0.01]),
     "simplify_draco_qp": ([11, 14], [12]),
