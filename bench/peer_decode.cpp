@@ -2,7 +2,7 @@
 // comparison: an .mrm byte prefix (readMrm of the prefix plus the adaptive decode a renderer
 // runs: synthesis, triangulation, positions and indices; no normals, since Draco's decode
 // gives none either) or a .drc (draco::Decoder into a draco::Mesh). Best of the repetitions,
-// one thread, the file already in memory.
+// one thread, the file already in memory, with glibc's heap kept warm (see main).
 // Usage: peer-decode FILE.mrm|FILE.drc [repetitions] [prefix-bytes]; prints one JSON object.
 #include "codec/decode/Decoder.h"
 #include "format/MrmReader.h"
@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: peer-decode FILE.mrm|FILE.drc [repetitions] [prefix-bytes]\n");
         return 2;
     }
+    // glibc returns the top of the heap to the kernel whenever a free leaves more than 128 KB
+    // there, so every repetition of a decode that allocates a few MB and frees them all pays
+    // its first-touch page faults again (4-5 us per page on this VM: most of a decode's time).
+    // Draco's larger blocks are mmapped, and freeing them raises both thresholds, so Draco
+    // alone ran warm. The same fixed thresholds for both put them on the steady-state footing
+    // of a renderer that keeps decoding levels of detail.
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
     const std::string path = argv[1];
     const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
     std::ifstream in(path, std::ios::binary);
