@@ -26,7 +26,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+double seconds(Clock::time_point from) {
+    return std::chrono::duration<double>(Clock::now() - from).count();
+}
 
 // Returns the best time and the triangles decoded, or a negative time on failure.
 double timeMrm(const std::vector<std::uint8_t>& bytes, int repetitions, double& triangles) {
@@ -91,7 +93,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: decode failed\n", path.c_str());
         return 1;
     }
-    std::printf("{\"file\": \"%s\", \"bytes\": %zu, \"triangles\": %.0f, \"ms\": %.4f, \"ns_per_triangle\": %.2f}\n",
-                path.c_str(), bytes.size(), triangles, 1e3 * t, 1e9 * t / std::max(triangles, 1.0));
+    std::printf(
+        "{\"file\": \"%s\", \"bytes\": %zu, \"triangles\": %.0f, \"ms\": %.4f, \"ns_per_triangle\": %.2f}\n",
+        path.c_str(), bytes.size(), triangles, 1e3 * t, 1e9 * t / std::max(triangles, 1.0));
     return 0;
 }
