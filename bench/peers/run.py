@@ -371,7 +371,7 @@ def decode_speed(entry):
 # --- outputs -----------------------------------------------------------------------------------
 
 STYLE = {"draco": ("tab:orange", "s"), "simplify+draco": ("tab:green", "^"), "simplify+meshopt": ("tab:red", "D")}
-MRMESH_COLOURS = ["tab:blue", "tab:purple", "tab:cyan", "black"]
+MRMESH_COLOURS = ["tab:blue", "tab:purple", "tab:cyan", "black", "tab:olive", "tab:brown"]
 
 
 def plot(entry, images):
@@ -393,7 +393,7 @@ def plot(entry, images):
             m = pts[0]["method"]
             xs, ys = [p["bytes"] for p in pts], [value(p) for p in pts]
             if m == "mrmesh":  # prefixes of one file: a line through its checkpoints
-                ax.plot(xs, ys, "o-", color=MRMESH_COLOURS[k % 4], ms=4, lw=1.6, label=f"{c} (prefixes of one file)")
+                ax.plot(xs, ys, "o-", color=MRMESH_COLOURS[k % len(MRMESH_COLOURS)], ms=4, lw=1.6, label=f"{c} (prefixes of one file)")
                 k += 1
             elif m == "draco":
                 ax.plot(xs, ys, "s-", color=STYLE[m][0], ms=4, lw=1.2, label=f"{c}, qp {pts[0]['params']['qp']}–{pts[-1]['params']['qp']}")
