@@ -89,6 +89,15 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
         j["weight_fallbacks"] = bs.weightFallbacks;
         j["used_trivial_base"] = bs.usedTrivial;
         if (bs.usedTrivial) j["fallback_reason"] = bs.fallbackReason;
+        if (r.refinement.used) {
+            const RemeshRefinementReport& rr = r.refinement;
+            j["refinement"] = {{"target_level", rr.targetLevel},
+                               {"rounds", rr.rounds},
+                               {"base_faces_before", rr.baseFacesBefore},
+                               {"edges_split", rr.stats.edgesSplit},
+                               {"regions_remapped", rr.stats.regionsRemapped},
+                               {"worst_error_per_round", rr.worstErrorPerRound}};
+        }
         j["error_points_evaluated"] = r.error.pointsEvaluated;
         AreaSpread spread = triangleAreaSpread(r.remesh.mesh);
         j["area_spread"] = {{"min_over_mean", spread.min},

@@ -20,6 +20,15 @@ struct RegionParametrizationStats {
     std::uint32_t harmonicMaps = 0, weightFallbacks = 0, chordsSplit = 0;
 };
 
+// Maps region f (the faces labelled f, w.facesOfLabel[f]) harmonically onto the reference
+// triangle with its corners at the M' vertices of baseFace, and writes the corner params of
+// its faces into params (3 per face of w, grown as needed). Chords are split first (the
+// region's boundary is unchanged; w gains the new faces). Throws Error(Mesh) when the region
+// is not a disk holding its three base vertices, or its map does not embed.
+void parametrizeRegion(RegionMesh& w, std::uint32_t f, const Triangle& baseFace,
+                       const std::vector<VertexId>& vertexOnMesh, std::vector<Barycentric>& params,
+                       const HarmonicMapOptions& harmonic, RegionParametrizationStats& stats);
+
 // Consumes the complex's mesh (M' is moved into the result). Chords of the regions are split
 // first (the boundary is unchanged). Throws Error(Mesh) when a region's map does not embed.
 Parametrization parametrizeRegions(DelaunayComplex&& complex, const HarmonicMapOptions& harmonic,

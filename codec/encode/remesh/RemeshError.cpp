@@ -22,6 +22,11 @@ struct Accumulator {
     RemeshErrorReport report;
     void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
         ++report.pointsEvaluated;
+        double& faceMax = report.maxErrorOfBaseFace[face];
+        if (!(error <= faceMax)) {
+            faceMax = error;
+            report.whereInBaseFace[face] = toBarycentric(p);
+        }
         // "!(error <= max)" lets a NaN win, so a broken evaluation can never hide in the bound.
         if (!(error <= report.maxError) || report.whereParam.baseFace == kInvalidId) {
             report.maxError = error;
@@ -114,6 +119,8 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
     const std::vector<Triangle>& fine = k.faces[level];
     const std::vector<Vec3>& knotPos = remesh.mesh.positions;
     Accumulator acc;
+    acc.report.maxErrorOfBaseFace.assign(rho.baseFaceCount(), 0.0);
+    acc.report.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
     // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
     std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
         knotSeen(k.vertexCount(), kInvalidId);

@@ -13,9 +13,11 @@ struct RemeshErrorReport {
     Vec3 where{};         // ρ(x) at the worst point x
     BasePoint whereParam; // the worst point x
     std::uint64_t pointsEvaluated = 0;
-    std::uint64_t meshVertices = 0; // M' vertices evaluated (once per base face they are in)
-    std::uint64_t knots = 0;        // knots evaluated (once per base face they are in)
-    std::uint64_t crossings = 0;    // crossings of an M' edge with a K^J edge
+    std::uint64_t meshVertices = 0;           // M' vertices evaluated (once per base face they are in)
+    std::uint64_t knots = 0;                  // knots evaluated (once per base face they are in)
+    std::uint64_t crossings = 0;              // crossings of an M' edge with a K^J edge
+    std::vector<double> maxErrorOfBaseFace;   // the same maximum within each base face
+    std::vector<Barycentric> whereInBaseFace; // and where in the face it is
 };
 
 // E = ρ − ρ^J is affine on every cell of the overlay π ∪ K^J, so ‖E‖ is convex there and its

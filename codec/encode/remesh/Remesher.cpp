@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <unordered_set>
 
 namespace mrmesh {
 
@@ -133,31 +135,127 @@ RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& opt
 
     stage("resampling and error bound");
     auto t = std::chrono::steady_clock::now();
-    const Parametrization& rho = result.base.parametrization;
-    ParametrizationQueries queries(rho);
-    // The face budget caps J before any level is built, so a tolerance that is too tight ends
-    // with a message instead of exhausting memory.
     if (options.maxLevel < 0 || options.maxLevel > 15)
         throw Error(ErrorKind::Usage, "maxLevel must be between 0 and 15");
-    int maxLevel = options.maxLevel;
-    const std::uint64_t baseFaces = rho.base.faces.size();
-    // 3·r·4^J halfedge ids must also fit the 32-bit ids of K^J.
-    const std::uint64_t faceLimit =
-        std::min<std::uint64_t>(options.maxRemeshFaces, (std::uint64_t(1) << 32) / 3);
-    while (maxLevel > 0 && (baseFaces << (2 * maxLevel)) > faceLimit) --maxLevel;
+    // The face budget caps J before any level is built, so a tolerance that is too tight ends
+    // with a message instead of exhausting memory. 3·r·4^J halfedge ids must also fit the
+    // 32-bit ids of K^J.
+    std::uint64_t faceLimit = std::min<std::uint64_t>(options.maxRemeshFaces, (std::uint64_t(1) << 32) / 3);
+    if (options.maxRemeshFacesPerInputFace > 0)
+        faceLimit = std::min<std::uint64_t>(
+            faceLimit, std::max<std::uint64_t>(64, std::uint64_t(options.maxRemeshFacesPerInputFace *
+                                                                 double(cleaned.faceCount()))));
+    auto levelCap = [&](std::uint64_t baseFaces, std::uint64_t limit) {
+        int j = options.maxLevel;
+        while (j > 0 && (baseFaces << (2 * j)) > limit) --j;
+        return j;
+    };
+    std::optional<ParametrizationQueries> queries(std::in_place, result.base.parametrization);
+    const int maxLevel = levelCap(queries->baseFaceCount(), faceLimit);
     LevelChoiceOptions levels;
     levels.maxLevel = maxLevel;
     levels.resampling = options.resampling;
+    std::string firstFailure;
     try {
-        LevelChoice choice = chooseSubdivisionLevel(queries, options.epsilon1, levels);
+        LevelChoice choice = chooseSubdivisionLevel(*queries, options.epsilon1, levels);
         result.remesh = std::move(choice.remesh);
         result.error = choice.error;
         result.errorPerLevel = std::move(choice.errorPerLevel);
     } catch (const Error& e) {
-        if (e.kind() != ErrorKind::Mesh || maxLevel == options.maxLevel) throw;
-        throwMeshError(std::string(e.what()) + " (levels above " + std::to_string(maxLevel) +
-                       " would exceed " + std::to_string(options.maxRemeshFaces) +
-                       " faces; ε1 = " + lengthText(options.epsilon1) + ")");
+        if (e.kind() != ErrorKind::Mesh) throw;
+        firstFailure = e.what();
+    }
+    if (!firstFailure.empty()) {
+        if (!options.refinement.enabled || result.base.stats.usedTrivial) {
+            if (maxLevel == options.maxLevel) throwMeshError(firstFailure);
+            throwMeshError(firstFailure + " (levels above " + std::to_string(maxLevel) + " would exceed " +
+                           std::to_string(faceLimit) + " faces; ε1 = " + lengthText(options.epsilon1) + ")");
+        }
+        stage("refining the base complex where the error is");
+        RemeshRefinementReport& rr = result.refinement;
+        rr.used = true;
+        rr.baseFacesBefore = queries->baseFaceCount();
+        rr.targetLevel = levelCap(queries->baseFaceCount(), faceLimit / 4);
+        const std::uint64_t maxBaseFaces = std::max<std::uint64_t>(
+            rr.baseFacesBefore,
+            std::uint64_t(options.refinement.maxBaseFacesPerInputFace * double(cleaned.faceCount())));
+        std::string why;
+        for (;;) {
+            Remesh trial = resample(*queries, rr.targetLevel, options.resampling);
+            RemeshErrorReport report = remeshError(*queries, trial);
+            rr.worstErrorPerRound.push_back(report.maxError);
+            std::vector<std::uint32_t> bad;
+            std::vector<Barycentric> worst;
+            for (std::uint32_t f = 0; f < report.maxErrorOfBaseFace.size(); ++f)
+                if (!(report.maxErrorOfBaseFace[f] <= options.epsilon1)) {
+                    bad.push_back(f);
+                    worst.push_back(report.whereInBaseFace[f]);
+                }
+            if (bad.empty()) break;
+            if (rr.rounds >= options.refinement.maxRounds) {
+                why = std::to_string(rr.rounds) + " refinement rounds";
+                break;
+            }
+            const std::vector<BaseEdgeSplit> splits =
+                splitsTowardsWorstPoints(result.base.parametrization, bad, worst);
+            const std::uint64_t after = queries->baseFaceCount() + 2 * splits.size();
+            if (after > maxBaseFaces) {
+                why = "refinement would exceed " + std::to_string(maxBaseFaces) + " base faces";
+                break;
+            }
+            if ((after << (2 * rr.targetLevel)) > faceLimit) {
+                // More base faces at one level less: the same budget, spent where the error is.
+                if (rr.targetLevel <= 1) {
+                    why = "refinement would exceed " + std::to_string(faceLimit) + " remesh faces";
+                    break;
+                }
+                --rr.targetLevel;
+                continue;
+            }
+            Parametrization refined =
+                splitBaseEdges(result.base.parametrization, splits, options.base.harmonic, rr.stats);
+            validateParametrization(refined);
+            queries.reset();
+            result.base.parametrization = std::move(refined);
+            queries.emplace(result.base.parametrization);
+            ++rr.rounds;
+        }
+        if (!why.empty()) {
+            std::ostringstream s;
+            s.precision(6);
+            s << "ε1 = " << options.epsilon1 << " cannot be met even by refining the base complex: at level "
+              << rr.targetLevel << " the error is " << rr.worstErrorPerRound.back() << " and " << why << " ("
+              << queries->baseFaceCount() << " base faces now)";
+            // A small input is its own base complex, exact at J = 0: one level, said in the stats
+            // and by the CLI. A larger one would be a one-level file in disguise: refused.
+            if (!options.base.fallbackToTrivial || cleaned.faceCount() > options.refinement.maxTrivialFaces)
+                throwMeshError(s.str());
+            queries.reset();
+            result.base.parametrization = trivialParametrization(cleaned);
+            result.base.stats.usedTrivial = true;
+            result.base.stats.fallbackReason = s.str();
+            queries.emplace(result.base.parametrization);
+            rr.targetLevel = 0;
+        }
+        levels.maxLevel = rr.targetLevel;
+        LevelChoice choice = chooseSubdivisionLevel(*queries, options.epsilon1, levels);
+        result.remesh = std::move(choice.remesh);
+        result.error = choice.error;
+        result.errorPerLevel = std::move(choice.errorPerLevel);
+        // The debug stage "base mesh" and the counts follow the refined K⁰.
+        const Parametrization& p = result.base.parametrization;
+        result.base.baseMesh.triangles = p.base.faces;
+        result.base.baseMesh.positions.clear();
+        for (VertexId v : p.base.vertexOnMesh) result.base.baseMesh.positions.push_back(p.mesh.positions[v]);
+        result.base.stats.baseFaces = std::uint32_t(p.base.faces.size());
+        result.base.stats.baseVertices = std::uint32_t(p.base.vertexOnMesh.size());
+        std::unordered_set<std::uint64_t> edges;
+        for (const Triangle& f : p.base.faces)
+            for (int k = 0; k < 3; ++k)
+                edges.insert((std::uint64_t(std::min(f[k], f[(k + 1) % 3])) << 32) |
+                             std::max(f[k], f[(k + 1) % 3]));
+        result.base.stats.baseEdges = std::uint32_t(edges.size());
+        result.seconds["base_refinement"] = secondsSince(t);
     }
     result.seconds["resampling"] = secondsSince(t);
     result.seconds["total"] = secondsSince(start);

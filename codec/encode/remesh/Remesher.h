@@ -3,6 +3,7 @@
 // connectivity, J the smallest level whose exact L∞ error (§7.2) is within ε1.
 #pragma once
 
+#include "codec/encode/remesh/BaseRefinement.h"
 #include "codec/encode/remesh/BuildParametrization.h"
 #include "codec/encode/remesh/RemeshError.h"
 
@@ -12,12 +13,40 @@
 
 namespace mrmesh {
 
+// When no J ≤ maxLevel meets ε1 on the tiled K⁰, K⁰ is refined where the error is
+// (BaseRefinement.h): at a target level J*, the longest edge of every base face whose error
+// exceeds ε1 is bisected and the changed charts re-mapped, round after round, until every
+// face meets ε1 at J*; J is then the smallest level that meets it. J* leaves room for the
+// refinement within the face budget: r·4^(J*+1) ≤ the budget for the tiled K⁰'s r.
+struct BaseRefinementRule {
+    bool enabled = true;
+    std::uint32_t maxRounds = 40;
+    // Base faces may grow to this many times the input's faces before the remesher gives up.
+    double maxBaseFacesPerInputFace = 1.0;
+    // When even the refinement cannot meet ε1, an input of at most this many faces becomes its
+    // own base complex (exact at J = 0); a larger one fails with Error(Mesh) and the reason.
+    std::uint64_t maxTrivialFaces = 400;
+};
+
 struct RemeshOptions {
     double epsilon1 = 0;                       // absolute length; must be > 0
     int maxLevel = 7;                          // J beyond this fails with Error(Mesh) when ε1 is not met
     std::uint64_t maxRemeshFaces = 40'000'000; // r·4^J above this stops as "cannot meet ε1"
-    ResamplingOptions resampling;              // strategy: hybrid by default (§7)
+    // r·4^J is also kept within this many times the input's faces (0: no such limit), so a
+    // small input gets more base faces rather than millions of remesh faces.
+    double maxRemeshFacesPerInputFace = 100;
+    ResamplingOptions resampling; // strategy: hybrid by default (§7)
     BaseComplexOptions base;
+    BaseRefinementRule refinement;
+};
+
+struct RemeshRefinementReport {
+    bool used = false;
+    int targetLevel = 0;      // J*
+    std::uint32_t rounds = 0; // bisection rounds
+    std::uint32_t baseFacesBefore = 0;
+    BaseRefinementStats stats;
+    std::vector<double> worstErrorPerRound; // at J*, before each round
 };
 
 struct RemeshResult {
@@ -25,6 +54,7 @@ struct RemeshResult {
     Remesh remesh;           // K^J, its knots and M^J
     RemeshErrorReport error; // the exact L∞ error of M^J (§7.2)
     std::vector<double> errorPerLevel;
+    RemeshRefinementReport refinement;
     double diagonal = 0;                   // of M's bounding box
     std::map<std::string, double> seconds; // per stage, plus "total"
 };

@@ -1,0 +1,166 @@
+// Local refinement of the base complex (BaseRefinement.h): edge bisection with the new base
+// edges cut into M' and the changed charts re-mapped harmonically, and the remesher's use of
+// it when no J of the tiled K⁰ meets ε1.
+#include "codec/encode/remesh/BaseRefinement.h"
+#include "codec/encode/remesh/ParametrizationQueries.h"
+#include "codec/encode/remesh/Remesher.h"
+#include "measure/DistanceToSurface.h"
+#include "measure/SurfaceDistance.h"
+#include "mesh/Topology.h"
+#include "support/BaseComplexChecks.h"
+#include "support/ReadForTests.h"
+#include "support/Shapes.h"
+#include "support/SharedMeshes.h"
+
+#include <doctest/doctest.h>
+
+#include <map>
+#include <set>
+
+using namespace mrmesh;
+
+namespace {
+
+TriangleMesh baseMeshOf(const Parametrization& p) {
+    TriangleMesh m;
+    m.triangles = p.base.faces;
+    for (VertexId v : p.base.vertexOnMesh) m.positions.push_back(p.mesh.positions[v]);
+    return m;
+}
+
+std::size_t undirectedEdges(const std::vector<Triangle>& faces) {
+    std::set<std::pair<VertexId, VertexId>> e;
+    for (const Triangle& t : faces)
+        for (int k = 0; k < 3; ++k) e.insert(std::minmax(t[k], t[(k + 1) % 3]));
+    return e.size();
+}
+
+double meshArea(const TriangleMesh& m) {
+    double a = 0;
+    for (const Triangle& t : m.triangles)
+        a += 0.5 * norm(cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+    return a;
+}
+
+// Every vertex of `refined` on the surface of `original`, and the same total area: the split
+// only adds vertices on M' and subdivides its faces.
+void checkSameSurface(const TriangleMesh& original, const TriangleMesh& refined) {
+    DistanceToSurface d(original, "original");
+    const double diagonal = surfaceBoundingBox(original).diagonal();
+    double worst = 0;
+    for (const Vec3& p : refined.positions) worst = std::max(worst, d.distance(p));
+    CHECK(worst <= 1e-12 * diagonal);
+    CHECK(meshArea(refined) == doctest::Approx(meshArea(original)).epsilon(1e-9));
+}
+
+} // namespace
+
+TEST_CASE("splitBaseEdgesKeepsAValidParametrizationOfTheSameSurface") {
+    const TriangleMesh m = test::torus(64, 24);
+    const BaseComplexBuild b = test::buildOrFail(m);
+    const Parametrization& p = b.parametrization;
+    const std::size_t r = p.base.faces.size(), v = p.base.vertexCount(), e = undirectedEdges(p.base.faces);
+    REQUIRE(r >= 16);
+    // Every edge of base face 0, then the longest edge of one more face.
+    std::vector<BaseEdgeSplit> splits;
+    for (int k = 0; k < 3; ++k) splits.push_back({p.base.faces[0][k], p.base.faces[0][(k + 1) % 3], 0.5});
+    std::vector<std::uint32_t> more{r - 1};
+    for (const BaseEdgeSplit& s : longestEdgesOf(p, more)) splits.push_back(s);
+    BaseRefinementStats stats;
+    const Parametrization q = splitBaseEdges(p, splits, {}, stats);
+    CHECK_NOTHROW(validateParametrization(q));
+    // A closed surface: each split adds a vertex, three edges and two faces.
+    const std::size_t n = stats.edgesSplit;
+    CHECK(n >= 4);
+    CHECK(q.base.faces.size() == r + 2 * n);
+    CHECK(q.base.vertexCount() == v + n);
+    CHECK(undirectedEdges(q.base.faces) == e + 3 * n);
+    const MeshTopology before = analyzeTopology(baseMeshOf(p)), after = analyzeTopology(baseMeshOf(q));
+    CHECK(after.manifold());
+    CHECK(after.orientable);
+    CHECK(after.eulerCharacteristic == before.eulerCharacteristic);
+    checkSameSurface(m, q.mesh);
+    // Faces of base faces that did not change keep their triangles and corner params bit for bit.
+    std::size_t kept = 0;
+    for (FaceId f = 0; f < p.mesh.faceCount(); ++f) {
+        const std::uint32_t F = p.baseFaceOfFace[f];
+        if (q.base.faces[F] != p.base.faces[F]) continue;
+        ++kept;
+        CHECK(q.mesh.triangles[f] == p.mesh.triangles[f]);
+        for (int c = 0; c < 3; ++c) CHECK(q.cornerParams[3 * f + c] == p.cornerParams[3 * f + c]);
+    }
+    CHECK(kept > 0);
+}
+
+TEST_CASE("splitBaseEdgesOnTheMeshBoundaryAddsOneFacePerSplit") {
+    const TriangleMesh m = test::disk(12, 48);
+    const BaseComplexBuild b = test::buildOrFail(m);
+    const Parametrization& p = b.parametrization;
+    // A boundary base edge has one face beside it.
+    std::map<std::pair<VertexId, VertexId>, int> uses;
+    for (const Triangle& t : p.base.faces)
+        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+    std::vector<BaseEdgeSplit> splits;
+    for (const auto& [edge, count] : uses)
+        if (count == 1 && splits.size() < 2) splits.push_back({edge.first, edge.second, 0.5});
+    REQUIRE(splits.size() == 2);
+    BaseRefinementStats stats;
+    const Parametrization q = splitBaseEdges(p, splits, {}, stats);
+    CHECK_NOTHROW(validateParametrization(q));
+    CHECK(stats.edgesSplit == 2);
+    CHECK(q.base.faces.size() == p.base.faces.size() + 2);
+    const MeshTopology after = analyzeTopology(baseMeshOf(q));
+    CHECK(after.manifold());
+    CHECK(after.boundaryLoops == 1);
+    CHECK(after.eulerCharacteristic == 1);
+    checkSameSurface(m, q.mesh);
+}
+
+TEST_CASE("splitBaseEdgesAtAnOffCentreFractionPutsTheNewBaseVertexThere") {
+    const TriangleMesh m = test::icosphere(3);
+    const BaseComplexBuild b = test::buildOrFail(m);
+    const Parametrization& p = b.parametrization;
+    const VertexId a = p.base.faces[0][0], c = p.base.faces[0][1];
+    BaseRefinementStats stats;
+    const Parametrization q = splitBaseEdges(p, std::vector<BaseEdgeSplit>{{a, c, 0.3}}, {}, stats);
+    REQUIRE(stats.edgesSplit == 1);
+    CHECK_NOTHROW(validateParametrization(q));
+    // The new base vertex is ρ of the point 0.3 along the old edge, or the nearest path vertex
+    // when it snapped to one.
+    const ParametrizationQueries rho(p);
+    Barycentric x{0, 0, 0};
+    x[0] = 0.7, x[1] = 0.3;
+    const Vec3 expected = rho.evaluate({0, x});
+    const Vec3 got = q.mesh.positions[q.base.vertexOnMesh.back()];
+    const double edge =
+        distance(p.mesh.positions[p.base.vertexOnMesh[a]], p.mesh.positions[p.base.vertexOnMesh[c]]);
+    if (stats.snappedSplits == 0)
+        CHECK(distance(got, expected) <= 1e-9 * edge);
+    else
+        CHECK(distance(got, expected) <= 0.5 * edge);
+}
+
+TEST_CASE("remesherRefinesTheBaseComplexWhereTheErrorIsWhenNoLevelMeetsEps1") {
+    // cat_head (248 faces) tiles into a handful of base faces that need more than level 7
+    // at 0.5%: the refinement must meet it within the face budget, and the bound must hold.
+    const TriangleMesh m = test::readCleanMesh((test::sourceDir() / "data" / "cat_head.obj").string());
+    const double diagonal = surfaceBoundingBox(m).diagonal();
+    RemeshOptions o;
+    o.epsilon1 = 0.005 * diagonal;
+    const RemeshResult r = remeshMesh(m, o);
+    MESSAGE("cat_head at 0.5%: " << r.base.parametrization.base.faces.size() << " base faces (from "
+                                 << r.refinement.baseFacesBefore << "), J = " << r.remesh.level() << ", "
+                                 << r.remesh.mesh.faceCount() << " faces, " << r.refinement.rounds
+                                 << " rounds");
+    CHECK_FALSE(r.base.stats.usedTrivial);
+    CHECK(r.remesh.level() >= 1);
+    CHECK(r.error.maxError <= o.epsilon1);
+    CHECK(r.remesh.mesh.faceCount() <= 100 * m.faceCount());
+    CHECK(r.base.parametrization.base.faces.size() <= m.faceCount());
+    CHECK_NOTHROW(validateParametrization(r.base.parametrization));
+    // The independent measurement never exceeds the exact bound.
+    SurfaceDistanceOptions so;
+    so.samplesPerSurface = 200'000;
+    const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
+    CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+}
