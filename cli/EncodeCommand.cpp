@@ -1,6 +1,7 @@
 // mrmesh encode IN OUT.mrm: clean, remesh (Eck et al. §3-7), analyse and compress (App. A).
 #include "cli/Command.h"
 #include "cli/EncoderInput.h"
+#include "cli/FeatureAngleOption.h"
 #include "cli/MrmInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
@@ -27,6 +28,7 @@ struct EncodeCommandOptions {
     std::string wavelet = "lifted";
     std::string sampling = "hybrid";
     int maxLevel = 7;
+    std::string featureAngle = "45";
     std::string statsPath;
 };
 
@@ -42,6 +44,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     if (o.maxLevel < 0 || o.maxLevel > 12)
         throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
     options.remesh.maxLevel = o.maxLevel;
+    options.remesh.refinement.featureAngle = parseFeatureAngle(o.featureAngle);
     options.remesh.resampling.strategy = parseSampling(o.sampling);
 
     Progress progress(ctx.quiet);
@@ -126,6 +129,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--sampling", o->sampling, "Knot placement of the remesh: hybrid, param or geom")
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
+    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("45");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->callback([o, &ctx] { ctx.exitCode = runEncode(*o, ctx); });
 }

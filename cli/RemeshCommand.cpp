@@ -2,6 +2,7 @@
 #include "cli/Command.h"
 #include "cli/DebugStages.h"
 #include "cli/EncoderInput.h"
+#include "cli/FeatureAngleOption.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
 #include "cli/SamplingOption.h"
@@ -27,6 +28,7 @@ struct RemeshCommandOptions {
     std::string eps1 = "0.5%";
     std::string sampling = "hybrid";
     int maxLevel = 7;
+    std::string featureAngle = "45";
     std::string statsPath, debugDir;
 };
 
@@ -49,6 +51,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     if (o.maxLevel < 0 || o.maxLevel > 12)
         throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
     options.maxLevel = o.maxLevel;
+    options.refinement.featureAngle = parseFeatureAngle(o.featureAngle);
 
     Progress progress(ctx.quiet);
     EncoderInput input = readEncoderInput(o.input, progress);
@@ -139,6 +142,7 @@ void addRemeshCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--sampling", o->sampling, "Knot placement: hybrid, param or geom")
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
+    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("45");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");
     cmd->callback([o, &ctx] { ctx.exitCode = runRemesh(*o, ctx); });

@@ -2,6 +2,7 @@
 // edges cut into M' and the changed charts re-mapped harmonically, and the remesher's use of
 // it when no J of the tiled K⁰ meets ε1.
 #include "codec/encode/remesh/BaseRefinement.h"
+#include "codec/encode/remesh/FeatureCorners.h"
 #include "codec/encode/remesh/ParametrizationQueries.h"
 #include "codec/encode/remesh/Remesher.h"
 #include "measure/DistanceToSurface.h"
@@ -9,11 +10,14 @@
 #include "mesh/Topology.h"
 #include "support/BaseComplexChecks.h"
 #include "support/ReadForTests.h"
+#include "support/RunCli.h"
 #include "support/Shapes.h"
 #include "support/SharedMeshes.h"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -163,4 +167,71 @@ TEST_CASE("remesherRefinesTheBaseComplexWhereTheErrorIsWhenNoLevelMeetsEps1") {
     so.samplesPerSurface = 200'000;
     const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
     CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+}
+
+TEST_CASE("sharpCornersAreACubesEightCornersAndASquaresFourAndNoneOnASphere") {
+    // A cube of 12 triangles: three feature edges (90° dihedral) meet at each corner; the face
+    // diagonals are flat.
+    const std::vector<FeatureCorner> cube = sharpCorners(test::cube(), 0.7853981633974483);
+    CHECK(cube.size() == 8);
+    // A square sheet: its four corners turn by 90°, the rest of its boundary is straight.
+    const TriangleMesh sheet = test::grid(6, 6);
+    const std::vector<FeatureCorner> square = sharpCorners(sheet, 0.7853981633974483);
+    REQUIRE(square.size() == 4);
+    for (const FeatureCorner& c : square) {
+        const Vec3& p = sheet.positions[c.vertex];
+        CHECK((p.x == 0 || p.x == 1));
+        CHECK((p.y == 0 || p.y == 1));
+        CHECK(c.sharpness == doctest::Approx(1.5707963267948966));
+    }
+    CHECK(sharpCorners(test::icosphere(3), 0.7853981633974483).empty());
+    // Above the cube's 90°, nothing is a feature.
+    CHECK(sharpCorners(test::cube(), 1.6).empty());
+}
+
+TEST_CASE("refineBaseComplexMakesAnInteriorMeshVertexABaseVertex") {
+    const TriangleMesh m = test::torus(64, 24);
+    const BaseComplexBuild b = test::buildOrFail(m);
+    const Parametrization& p = b.parametrization;
+    // An M' vertex strictly inside base face 0 (all three coordinates away from zero).
+    VertexId inside = kInvalidId;
+    for (FaceId f = 0; f < p.mesh.faceCount() && inside == kInvalidId; ++f) {
+        if (p.baseFaceOfFace[f] != 0) continue;
+        for (int c = 0; c < 3; ++c) {
+            const Barycentric& x = p.cornerParams[3 * f + c];
+            if (std::min({x[0], x[1], x[2]}) > 0.2) inside = p.mesh.triangles[f][c];
+        }
+    }
+    REQUIRE(inside != kInvalidId);
+    BaseRefinementStats stats;
+    const std::vector<VertexId> corners{inside};
+    const Parametrization q = refineBaseComplex(p, corners, {}, {}, stats);
+    CHECK(stats.verticesInserted == 1);
+    CHECK_NOTHROW(validateParametrization(q));
+    CHECK(std::count(q.base.vertexOnMesh.begin(), q.base.vertexOnMesh.end(), inside) == 1);
+    // Its position is unchanged (it is the same M' vertex) and every base face at it has it as
+    // a corner with unit coordinates.
+    CHECK(q.mesh.positions[inside] == p.mesh.positions[inside]);
+    for (FaceId f = 0; f < q.mesh.faceCount(); ++f)
+        for (int c = 0; c < 3; ++c)
+            if (q.mesh.triangles[f][c] == inside) {
+                const Barycentric& x = q.cornerParams[3 * f + c];
+                CHECK(std::max({x[0], x[1], x[2]}) == 1.0);
+            }
+    checkSameSurface(m, q.mesh);
+}
+
+TEST_CASE("remeshFeatureAngleOptionTakesDegreesOrOffAndRefusesOtherValues") {
+    const std::string cat = (test::sourceDir() / "data" / "cat_head.obj").string();
+    const std::string out = (std::filesystem::temp_directory_path() / "mrmesh_feature_angle.ply").string();
+    CHECK(test::runCli({"remesh", cat, out, "--eps1", "1%", "--feature-angle", "30", "--quiet"}).exitCode ==
+          0);
+    CHECK(test::runCli({"remesh", cat, out, "--eps1", "1%", "--feature-angle", "off", "--quiet"}).exitCode ==
+          0);
+    for (const char* bad : {"0", "180", "-5", "x", "45deg", "nan"}) {
+        INFO(bad);
+        const test::CliResult r = test::runCli({"remesh", cat, out, "--feature-angle", bad, "--quiet"});
+        CHECK(r.exitCode == 2);
+        CHECK(r.err.find("--feature-angle") != std::string::npos);
+    }
 }

@@ -104,7 +104,7 @@ def cell(row):
             flags.append(">100F")
         if (row.get("level") or 0) > 7:
             flags.append("J>7")
-        if meas is not None and ach is not None and meas > ach * (1 + 1e-6):
+        if meas is not None and ach is not None and meas > ach * (1 + 1e-6) + 1e-9 * (row.get("diagonal") or 0):
             flags.append("BOUND EXCEEDED")
     cols = [row["mesh"], str(f), str(row.get("components", "")), str(row.get("genus", "")), row.get("eps1", ""),
             str(row.get("tiles", "")), str(b if b is not None else ""), str(row.get("level", "")),

@@ -47,6 +47,7 @@ class BaseComplexEditor {
     }
 
     bool split(const BaseEdgeSplit& s, BaseRefinementStats& stats);
+    bool insertVertex(VertexId v, BaseRefinementStats& stats);
     Parametrization finish(const HarmonicMapOptions& harmonic, BaseRefinementStats& stats);
 
   private:
@@ -272,7 +273,17 @@ bool BaseComplexEditor::split(const BaseEdgeSplit& s, BaseRefinementStats& stats
     const double length = at[i + 1] - at[i];
     VertexId m;
     double tm;
-    if (i > 0 && t - at[i] <= kSnapShare * length) {
+    if (s.atMeshVertex != kInvalidId) {
+        const auto it = std::find(path.begin() + 1, path.end() - 1, s.atMeshVertex);
+        if (it == path.end() - 1) return false;
+        m = *it, tm = at[std::size_t(it - path.begin())];
+    } else if (!s.snap) {
+        const double lambda = std::clamp((t - at[i]) / length, 0.0, 1.0);
+        if (lambda == 0 || lambda == 1) return false;
+        m = splitMeshEdge(path[i], path[i + 1], lambda, f1, f2);
+        tm = at[i] + lambda * length;
+        ++stats.meshVerticesAdded;
+    } else if (i > 0 && t - at[i] <= kSnapShare * length) {
         m = path[i], tm = at[i];
         ++stats.snappedSplits;
     } else if (i + 2 < path.size() && at[i + 1] - t <= kSnapShare * length) {
@@ -302,6 +313,42 @@ bool BaseComplexEditor::split(const BaseEdgeSplit& s, BaseRefinementStats& stats
     return true;
 }
 
+bool BaseComplexEditor::insertVertex(VertexId v, BaseRefinementStats& stats) {
+    if (std::find(vertexOnMesh_.begin(), vertexOnMesh_.end(), v) != vertexOnMesh_.end()) return false;
+    FaceId face = kInvalidId;
+    int corner = 0;
+    for (FaceId f = 0; f < w_.triangles.size() && face == kInvalidId; ++f)
+        for (int c = 0; c < 3; ++c)
+            if (w_.triangles[f][c] == v) face = f, corner = c;
+    if (face == kInvalidId) return false;
+    const std::uint32_t region = w_.label[face];
+    const Barycentric b = params_[3 * face + corner];
+    const Triangle corners = baseFaces_[region];
+    const int far = int(std::min_element(b.begin(), b.end()) - b.begin());
+    if (std::abs(b[far]) < 1e-9) {
+        // On side k = far + 1 (from corner far + 1 to far + 2).
+        const int k = (far + 1) % 3;
+        BaseEdgeSplit s{corners[k], corners[(k + 1) % 3], 0.5, false, v};
+        if (!split(s, stats)) return false;
+        ++stats.verticesInserted;
+        return true;
+    }
+    // The side whose cut through v is nearest its middle, then the new edge at v.
+    int k = 0;
+    double best = 2;
+    for (int j = 0; j < 3; ++j) {
+        const double t = b[(j + 1) % 3] / (b[j] + b[(j + 1) % 3]);
+        if (std::abs(t - 0.5) < best) best = std::abs(t - 0.5), k = j;
+    }
+    const double t = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
+    const VertexId opposite = corners[(k + 2) % 3];
+    if (!split({corners[k], corners[(k + 1) % 3], t, false, kInvalidId}, stats)) return false;
+    const VertexId added = VertexId(vertexOnMesh_.size() - 1);
+    if (!split({opposite, added, 0.5, false, v}, stats)) return false;
+    ++stats.verticesInserted;
+    return true;
+}
+
 Parametrization BaseComplexEditor::finish(const HarmonicMapOptions& harmonic, BaseRefinementStats& stats) {
     RegionParametrizationStats rs;
     for (std::uint32_t f = 0; f < baseFaces_.size(); ++f) {
@@ -326,7 +373,14 @@ Parametrization BaseComplexEditor::finish(const HarmonicMapOptions& harmonic, Ba
 
 Parametrization splitBaseEdges(const Parametrization& p, std::span<const BaseEdgeSplit> splits,
                                const HarmonicMapOptions& harmonic, BaseRefinementStats& stats) {
+    return refineBaseComplex(p, {}, splits, harmonic, stats);
+}
+
+Parametrization refineBaseComplex(const Parametrization& p, std::span<const VertexId> newBaseVertices,
+                                  std::span<const BaseEdgeSplit> splits, const HarmonicMapOptions& harmonic,
+                                  BaseRefinementStats& stats) {
     BaseComplexEditor editor(p);
+    for (VertexId v : newBaseVertices) editor.insertVertex(v, stats);
     for (const BaseEdgeSplit& s : splits) editor.split(s, stats);
     return editor.finish(harmonic, stats);
 }
@@ -411,7 +465,11 @@ std::vector<BaseEdgeSplit> splitsTowardsWorstPoints(const Parametrization& p,
             out.add(p, f, k, std::clamp(t, 0.1, 0.9));
             continue;
         }
-        out.add(p, f, longestSide(side[f]), 0.5);
+        // Inside: the new base edge from the corner opposite the longest side runs through the
+        // worst point, which a later round can then make a base vertex.
+        const int k = longestSide(side[f]);
+        const double t = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
+        out.add(p, f, k, std::clamp(t, 0.2, 0.8));
     }
     return out.take();
 }

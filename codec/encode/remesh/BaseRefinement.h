@@ -26,10 +26,12 @@ namespace mrmesh {
 struct BaseEdgeSplit {
     VertexId from = kInvalidId, to = kInvalidId; // base vertices of an edge of K⁰
     double fraction = 0.5;                       // along from → to in the parametrization (arc length)
+    bool snap = true;                            // move the split to a nearby M' vertex of the path
+    VertexId atMeshVertex = kInvalidId; // split exactly at this M' vertex of the path (fraction unused)
 };
 
 struct BaseRefinementStats {
-    std::uint32_t edgesSplit = 0;
+    std::uint32_t edgesSplit = 0, verticesInserted = 0;
     std::uint32_t snappedSplits = 0; // split at an existing M' vertex of the path near the fraction
     std::uint32_t regionsRemapped = 0, weightFallbacks = 0, chordsSplit = 0;
     std::uint64_t meshVerticesAdded = 0;
@@ -40,6 +42,15 @@ struct BaseRefinementStats {
 // changed region. Throws Error(Mesh) when a region cannot be mapped; `p` is left unchanged.
 Parametrization splitBaseEdges(const Parametrization& p, std::span<const BaseEdgeSplit> splits,
                                const HarmonicMapOptions& harmonic, BaseRefinementStats& stats);
+
+// Makes each listed M' vertex a base vertex (sharp corners, BaseRefinement.cpp): one on a base
+// edge splits that edge there; one inside a base face first splits the face by the straight
+// parameter line from a corner through it, then that new edge at it. Vertices that already are
+// base vertices are skipped. Then the listed edge splits, then the re-mapping, as
+// splitBaseEdges.
+Parametrization refineBaseComplex(const Parametrization& p, std::span<const VertexId> newBaseVertices,
+                                  std::span<const BaseEdgeSplit> splits, const HarmonicMapOptions& harmonic,
+                                  BaseRefinementStats& stats);
 
 // For each listed base face, the edge whose path on M is longest, at its midpoint (fraction
 // 0.5); an edge shared by two listed faces is listed once.

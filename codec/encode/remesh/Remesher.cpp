@@ -1,6 +1,7 @@
 // The remeshing pipeline of Eck et al. §3-7 as one call, in a local frame when needed.
 #include "codec/encode/remesh/Remesher.h"
 
+#include "codec/encode/remesh/FeatureCorners.h"
 #include "mesh/Error.h"
 
 #include <algorithm>
@@ -113,6 +114,55 @@ RemeshResult remeshMesh(const TriangleMesh& cleaned, const RemeshOptions& option
 
 namespace {
 
+// For the failing base faces (bad) that hold a corner that is not yet a base vertex, the
+// sharpest such corner; those faces leave bad and worst, as the corner is the likelier cause
+// of their error than anything a split towards their worst point would fix.
+std::vector<VertexId> sharpestCornerPerFace(const Parametrization& p,
+                                            const std::vector<FeatureCorner>& corners,
+                                            std::vector<std::uint32_t>& bad,
+                                            std::vector<Barycentric>& worst) {
+    if (corners.empty() || bad.empty()) return {};
+    std::vector<std::int32_t> badIndex(p.base.faces.size(), -1);
+    for (std::size_t i = 0; i < bad.size(); ++i) badIndex[bad[i]] = std::int32_t(i);
+    std::vector<bool> isBase(p.mesh.vertexCount(), false);
+    for (VertexId v : p.base.vertexOnMesh) isBase[v] = true;
+    std::vector<std::uint32_t> regionOf(p.mesh.vertexCount(), kInvalidId);
+    std::vector<Barycentric> paramOf(p.mesh.vertexCount());
+    for (FaceId f = 0; f < p.mesh.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const VertexId v = p.mesh.triangles[f][k];
+            if (regionOf[v] != kInvalidId) continue;
+            regionOf[v] = p.baseFaceOfFace[f];
+            paramOf[v] = p.cornerParams[3 * f + k];
+        }
+    // Only a corner near the face's worst point is taken for its cause: elsewhere a corner
+    // costs four base faces and thin ones.
+    constexpr double kNearWorst = 0.15;
+    std::vector<VertexId> chosen(bad.size(), kInvalidId);
+    for (const FeatureCorner& c : corners) { // sharpest first
+        if (c.vertex >= isBase.size() || isBase[c.vertex] || regionOf[c.vertex] == kInvalidId) continue;
+        const std::int32_t i = badIndex[regionOf[c.vertex]];
+        if (i < 0 || chosen[std::size_t(i)] != kInvalidId) continue;
+        const Barycentric &x = paramOf[c.vertex], &w = worst[std::size_t(i)];
+        const double d = std::max({std::abs(x[0] - w[0]), std::abs(x[1] - w[1]), std::abs(x[2] - w[2])});
+        if (d <= kNearWorst) chosen[std::size_t(i)] = c.vertex;
+    }
+    std::vector<VertexId> out;
+    std::vector<std::uint32_t> keptBad;
+    std::vector<Barycentric> keptWorst;
+    for (std::size_t i = 0; i < bad.size(); ++i) {
+        if (chosen[i] != kInvalidId) {
+            out.push_back(chosen[i]);
+        } else {
+            keptBad.push_back(bad[i]);
+            keptWorst.push_back(worst[i]);
+        }
+    }
+    bad = std::move(keptBad);
+    worst = std::move(keptWorst);
+    return out;
+}
+
 RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& options,
                            const std::function<void(const std::string&)>& onStage) {
     if (!(options.epsilon1 > 0) || !std::isfinite(options.epsilon1))
@@ -179,6 +229,10 @@ RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& opt
         const std::uint64_t maxBaseFaces = std::max<std::uint64_t>(
             rr.baseFacesBefore,
             std::uint64_t(options.refinement.maxBaseFacesPerInputFace * double(cleaned.faceCount())));
+        // Corners are found once, on M' as it is now: refinement only adds flat vertices.
+        std::vector<FeatureCorner> corners;
+        if (options.refinement.featureAngle > 0)
+            corners = sharpCorners(result.base.parametrization.mesh, options.refinement.featureAngle);
         std::string why;
         for (;;) {
             Remesh trial = resample(*queries, rr.targetLevel, options.resampling);
@@ -196,9 +250,12 @@ RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& opt
                 why = std::to_string(rr.rounds) + " refinement rounds";
                 break;
             }
+            const std::vector<VertexId> newBaseVertices =
+                sharpestCornerPerFace(result.base.parametrization, corners, bad, worst);
             const std::vector<BaseEdgeSplit> splits =
                 splitsTowardsWorstPoints(result.base.parametrization, bad, worst);
-            const std::uint64_t after = queries->baseFaceCount() + 2 * splits.size();
+            const std::uint64_t after =
+                queries->baseFaceCount() + 2 * splits.size() + 4 * newBaseVertices.size();
             if (after > maxBaseFaces) {
                 why = "refinement would exceed " + std::to_string(maxBaseFaces) + " base faces";
                 break;
@@ -212,8 +269,8 @@ RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& opt
                 --rr.targetLevel;
                 continue;
             }
-            Parametrization refined =
-                splitBaseEdges(result.base.parametrization, splits, options.base.harmonic, rr.stats);
+            Parametrization refined = refineBaseComplex(result.base.parametrization, newBaseVertices, splits,
+                                                        options.base.harmonic, rr.stats);
             validateParametrization(refined);
             queries.reset();
             result.base.parametrization = std::move(refined);

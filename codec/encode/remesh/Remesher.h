@@ -20,6 +20,11 @@ namespace mrmesh {
 // refinement within the face budget: r·4^(J*+1) ≤ the budget for the tiled K⁰'s r.
 struct BaseRefinementRule {
     bool enabled = true;
+    // A failing base face that holds a sharp corner (FeatureCorners.h) gets its sharpest
+    // corner as a new base vertex instead of a split towards its worst point. Radians; 0 turns
+    // corners off. 45° counts a cube's edges and corners and a square sheet's corners, and
+    // leaves the gentle creases of scans and subdivision surfaces alone.
+    double featureAngle = 0.7853981633974483;
     std::uint32_t maxRounds = 40;
     // Base faces may grow to this many times the input's faces before the remesher gives up.
     double maxBaseFacesPerInputFace = 1.0;
