@@ -28,7 +28,7 @@ struct EncodeCommandOptions {
     std::string wavelet = "lifted";
     std::string sampling = "hybrid";
     int maxLevel = 7;
-    std::string featureAngle = "45";
+    std::string featureAngle = "off";
     std::string statsPath;
 };
 
@@ -129,7 +129,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--sampling", o->sampling, "Knot placement of the remesh: hybrid, param or geom")
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
-    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("45");
+    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->callback([o, &ctx] { ctx.exitCode = runEncode(*o, ctx); });
 }

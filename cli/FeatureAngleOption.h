@@ -13,7 +13,7 @@ namespace mrmesh::cli {
 
 inline constexpr const char* kFeatureAngleHelp =
     "Dihedral/turning angle in degrees above which a vertex is a sharp corner that the base complex "
-    "may get a vertex at when refined where the error is; 'off' disables";
+    "may get a vertex at when refined where the error is; 'off' (the default) disables";
 
 // Radians; 0 for "off".
 inline double parseFeatureAngle(const std::string& s) {

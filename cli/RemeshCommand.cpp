@@ -28,7 +28,7 @@ struct RemeshCommandOptions {
     std::string eps1 = "0.5%";
     std::string sampling = "hybrid";
     int maxLevel = 7;
-    std::string featureAngle = "45";
+    std::string featureAngle = "off";
     std::string statsPath, debugDir;
 };
 
@@ -98,6 +98,8 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
                                {"rounds", rr.rounds},
                                {"base_faces_before", rr.baseFacesBefore},
                                {"edges_split", rr.stats.edgesSplit},
+                               {"splits_skipped", rr.stats.splitsSkipped},
+                               {"corners_made_base_vertices", rr.stats.verticesInserted},
                                {"regions_remapped", rr.stats.regionsRemapped},
                                {"worst_error_per_round", rr.worstErrorPerRound}};
         }
@@ -142,7 +144,7 @@ void addRemeshCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--sampling", o->sampling, "Knot placement: hybrid, param or geom")
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
-    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("45");
+    cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");
     cmd->callback([o, &ctx] { ctx.exitCode = runRemesh(*o, ctx); });

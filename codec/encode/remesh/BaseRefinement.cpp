@@ -381,7 +381,8 @@ Parametrization refineBaseComplex(const Parametrization& p, std::span<const Vert
                                   BaseRefinementStats& stats) {
     BaseComplexEditor editor(p);
     for (VertexId v : newBaseVertices) editor.insertVertex(v, stats);
-    for (const BaseEdgeSplit& s : splits) editor.split(s, stats);
+    for (const BaseEdgeSplit& s : splits)
+        if (!editor.split(s, stats)) ++stats.splitsSkipped;
     return editor.finish(harmonic, stats);
 }
 

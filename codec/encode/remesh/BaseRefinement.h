@@ -32,6 +32,7 @@ struct BaseEdgeSplit {
 
 struct BaseRefinementStats {
     std::uint32_t edgesSplit = 0, verticesInserted = 0;
+    std::uint32_t splitsSkipped = 0; // asked for, but the edge was gone or the split point at an end
     std::uint32_t snappedSplits = 0; // split at an existing M' vertex of the path near the fraction
     std::uint32_t regionsRemapped = 0, weightFallbacks = 0, chordsSplit = 0;
     std::uint64_t meshVerticesAdded = 0;

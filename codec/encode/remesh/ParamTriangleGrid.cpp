@@ -44,21 +44,43 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
         cellBox_[i] = {cellX(std::min({t[0].u, t[1].u, t[2].u})), cellY(std::min({t[0].v, t[1].v, t[2].v})),
                        cellX(std::max({t[0].u, t[1].u, t[2].u})), cellY(std::max({t[0].v, t[1].v, t[2].v}))};
     }
+    // The cells a triangle meets, row by row: the u-range of its intersection with the row's
+    // strip (its corners inside the strip and its edges' crossings of the strip's lines),
+    // widened by a little of a cell against rounding. A long thin triangle (a hub's fan, a
+    // sliver) then costs the cells it crosses, not its bounding box's.
+    const double slack = 1e-9 / sx_;
     auto forCells = [&](std::uint32_t i, auto&& f) {
         const std::array<int, 4>& b = cellBox_[i];
-        for (int y = b[1]; y <= b[3]; ++y)
-            for (int x = b[0]; x <= b[2]; ++x) f(std::size_t(y) * nx_ + x);
+        if (b[1] == b[3]) {
+            for (int x = b[0]; x <= b[2]; ++x) f(std::size_t(b[1]) * nx_ + x);
+            return;
+        }
+        const ParamTriangle& t = triangles_[i];
+        for (int y = b[1]; y <= b[3]; ++y) {
+            const double v0 = lo_.v + y / sy_, v1 = lo_.v + (y + 1) / sy_;
+            double umin = std::numeric_limits<double>::infinity(), umax = -umin;
+            for (int k = 0; k < 3; ++k) {
+                const ParamPoint &p = t[k], &q = t[(k + 1) % 3];
+                if ((p.v >= v0 || y == b[1]) && (p.v <= v1 || y == b[3]))
+                    umin = std::min(umin, p.u), umax = std::max(umax, p.u);
+                for (double c : {v0, v1})
+                    if ((p.v - c) * (q.v - c) < 0) {
+                        const double u = p.u + (c - p.v) / (q.v - p.v) * (q.u - p.u);
+                        umin = std::min(umin, u), umax = std::max(umax, u);
+                    }
+            }
+            if (!(umin <= umax)) continue;
+            const int x0 = std::max(b[0], cellX(umin - slack)), x1 = std::min(b[2], cellX(umax + slack));
+            for (int x = x0; x <= x1; ++x) f(std::size_t(y) * nx_ + x);
+        }
     };
-    // Bucketing by bounding box: a fan of long thin triangles could ask for O(n²) entries and
-    // overflow the 32-bit offsets, so such a chart is refused with a message instead.
+    // Even so, entries must fit the 32-bit offsets: a triangulation of the square meets about
+    // its cells plus its edges' lengths in cells, far below this.
     std::uint64_t entries = 0;
-    for (const std::array<int, 4>& b : cellBox_)
-        entries += std::uint64_t(b[2] - b[0] + 1) * std::uint64_t(b[3] - b[1] + 1);
-    if (entries > std::min<std::uint64_t>(256 * std::uint64_t(triangles_.size()) + counts.size(),
-                                          std::uint64_t(1) << 31))
-        throwMeshError("parametrization grid: the charts' triangles are too elongated to bucket (" +
-                       std::to_string(entries) + " cell entries for " + std::to_string(triangles_.size()) +
-                       " triangles)");
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i) forCells(i, [&](std::size_t) { ++entries; });
+    if (entries >= (std::uint64_t(1) << 31))
+        throwMeshError("parametrization grid: " + std::to_string(entries) + " cell entries for " +
+                       std::to_string(triangles_.size()) + " triangles exceed the grid's 32-bit offsets");
     for (std::uint32_t i = 0; i < triangles_.size(); ++i)
         forCells(i, [&](std::size_t c) { ++counts[c + 1]; });
     std::partial_sum(counts.begin(), counts.end(), counts.begin());
@@ -128,13 +150,11 @@ std::vector<std::uint32_t> ParamTriangleGrid::candidatesInBox(ParamPoint lo, Par
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             std::size_t c = std::size_t(y) * nx_ + x;
-            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
-                std::uint32_t i = cellItems_[k];
-                // Reported from the first cell shared by its box and the query's only.
-                const std::array<int, 4>& b = cellBox_[i];
-                if (std::max(b[0], x0) == x && std::max(b[1], y0) == y) out.push_back(i);
-            }
+            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) out.push_back(cellItems_[k]);
         }
+    // A triangle is in the cells it meets, not in all of its box's: each once by sorting.
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 

@@ -82,7 +82,7 @@ class ParamTriangleGrid {
     double sx_ = 0, sy_ = 0;               // cells per unit length
     std::vector<std::uint32_t> cellStart_; // CSR: cell c holds cellItems_[cellStart_[c] .. cellStart_[c+1])
     std::vector<std::uint32_t> cellItems_;
-    std::vector<std::array<int, 4>> cellBox_; // per triangle: x0, y0, x1, y1 of the cells it is in
+    std::vector<std::array<int, 4>> cellBox_; // per triangle: x0, y0, x1, y1 of its bounding box in cells
 };
 
 } // namespace mrmesh

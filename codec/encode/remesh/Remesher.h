@@ -20,11 +20,12 @@ namespace mrmesh {
 // refinement within the face budget: r·4^(J*+1) ≤ the budget for the tiled K⁰'s r.
 struct BaseRefinementRule {
     bool enabled = true;
-    // A failing base face that holds a sharp corner (FeatureCorners.h) gets its sharpest
-    // corner as a new base vertex instead of a split towards its worst point. Radians; 0 turns
-    // corners off. 45° counts a cube's edges and corners and a square sheet's corners, and
-    // leaves the gentle creases of scans and subdivision surfaces alone.
-    double featureAngle = 0.7853981633974483;
+    // A failing base face whose worst point is near a sharp corner (FeatureCorners.h) gets
+    // that corner as a new base vertex instead of a split towards its worst point. Radians; 0
+    // (the default) turns corners off: on the shared meshes they helped a finely triangulated
+    // cube (0.37% instead of 0.47% at J = 6) but cost the Fox 154 base faces instead of 114
+    // and made a 1,744-face car fail at 0.5%, where splits alone meet it (bench/remesh).
+    double featureAngle = 0;
     std::uint32_t maxRounds = 40;
     // Base faces may grow to this many times the input's faces before the remesher gives up.
     double maxBaseFacesPerInputFace = 1.0;
