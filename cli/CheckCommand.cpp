@@ -155,7 +155,8 @@ int runCheck(const CheckOptions& o, const Context& ctx) {
     j["reason"] = ok ? nlohmann::json(nullptr) : nlohmann::json(reason);
 
     if (o.json)
-        std::cout << j.dump(2) << "\n";
+        // A file name need not be UTF-8, which JSON strings must be.
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else if (!ctx.quiet)
         printHuman(j);
     if (!ok) std::fprintf(stderr, "mrmesh: %s: %s\n", o.input.c_str(), reason.c_str());

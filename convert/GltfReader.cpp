@@ -24,6 +24,7 @@
 #include "convert/MeshIO.h"
 #include "convert/TinyGltf.h"
 #include "mesh/Error.h"
+#include "mesh/MessageText.h"
 
 #include <array>
 #include <cmath>
@@ -33,6 +34,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <string_view>
 
 namespace mrmesh {
 
@@ -96,9 +98,19 @@ bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, i
     return true;
 }
 
-std::string firstLine(const std::string& s) {
+// tinygltf's first error line, which may quote the file: a JSON syntax error passes on the
+// parser's "last read: '...'", the whole token read so far (raw bytes when they are not
+// UTF-8), and other errors can name URIs or keys. Quotes are cut as every quoted input is.
+std::string tinygltfError(const std::string& s) {
     std::string line = s.substr(0, s.find('\n'));
-    return line.empty() ? std::string("unknown tinygltf error") : line;
+    if (line.empty()) return "unknown tinygltf error";
+    const std::string lastRead = "last read: '";
+    const std::size_t at = line.find(lastRead);
+    if (at == std::string::npos) return excerptForMessage(line, 240);
+    const std::size_t from = at + lastRead.size();
+    std::string_view token = std::string_view(line).substr(from);
+    if (!token.empty() && token.back() == '\'') token.remove_suffix(1);
+    return excerptForMessage(line.substr(0, from), 240) + excerptForMessage(token) + "'";
 }
 
 tinygltf::Model loadModel(std::span<const std::uint8_t> bytes, bool binary, const std::string& name,
@@ -120,8 +132,9 @@ tinygltf::Model loadModel(std::span<const std::uint8_t> bytes, bool binary, cons
                      : loader.LoadASCIIFromString(&model, &err, &warn, data, size, baseDir);
     if (!ok) {
         if (!ctx.failedPath.empty())
-            throwIoError(name, "cannot read external buffer " + ctx.failedPath + ": " + firstLine(err));
-        throwParseError(name, "invalid glTF: " + firstLine(err));
+            throwIoError(name, "cannot read external buffer " + excerptForMessage(ctx.failedPath, 240) +
+                                   ": " + tinygltfError(err));
+        throwParseError(name, "invalid glTF: " + tinygltfError(err));
     }
     return model;
 }

@@ -306,9 +306,9 @@ void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::
         if (__builtin_mul_overflow(e.count, perRecord, &bytes) ||
             __builtin_add_overflow(needed, bytes, &needed) || needed > available + (ascii ? 1 : 0))
             throwParseErrorAtLine(name, e.headerLine,
-                                  "element '" + e.name + "' count " + std::to_string(e.count) +
-                                      " needs more bytes than the file holds (" + std::to_string(available) +
-                                      " bytes of data)");
+                                  "element '" + TextScanner::show(e.name) + "' count " +
+                                      std::to_string(e.count) + " needs more bytes than the file holds (" +
+                                      std::to_string(available) + " bytes of data)");
     }
 }
 
@@ -332,7 +332,7 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
         const PlyProperty* colorType = redProperty(e);
         if (!isVertex && !isFace && !isEdge && e.allScalar()) {
             // The count was checked against the file size, so this product cannot overflow.
-            in.skip(e.count * e.minBinaryRecordBytes(), ("element " + e.name).c_str());
+            in.skip(e.count * e.minBinaryRecordBytes(), ("element " + TextScanner::show(e.name)).c_str());
             continue;
         }
         if (e.properties.empty()) continue;
@@ -356,7 +356,8 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
                 in.require(plyTypeSize(p.countType), "list count");
                 std::int64_t n = loadInt(p.countType, bytes.data() + in.offset(), be);
                 if (n < 0)
-                    in.fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
+                    in.fail("negative list count " + std::to_string(n) + " in element '" +
+                            TextScanner::show(e.name) + "'");
                 in.skip(plyTypeSize(p.countType), "list count");
                 std::uint64_t valueSize = plyTypeSize(p.valueType);
                 if (std::uint64_t(n) > in.remaining() / valueSize)
@@ -410,7 +411,9 @@ void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, Rea
                     continue;
                 }
                 std::int64_t n = in.parseInt(token("list count"), "list count");
-                if (n < 0) fail("negative list count " + std::to_string(n) + " in element '" + e.name + "'");
+                if (n < 0)
+                    fail("negative list count " + std::to_string(n) + " in element '" +
+                         TextScanner::show(e.name) + "'");
                 // Each value takes at least two characters, so a larger count cannot be real.
                 if (std::uint64_t(n) > in.remaining() / 2 + 1)
                     fail("list of " + std::to_string(n) + " values runs past the end of the file");
@@ -479,13 +482,13 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
         const PlyElement& e = h.elements[ei];
         bool known = int(ei) == h.vertexElement || int(ei) == h.faceElement;
         if (!known) {
-            ignored.push_back("element " + e.name);
+            ignored.push_back("element " + TextScanner::show(e.name));
             continue;
         }
         // Colours are read for viewing only: to the mesh they are still ignored.
         for (const PlyProperty& p : e.properties)
             if (p.role == Role::Skip || p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue)
-                ignored.push_back(e.name + "." + p.name);
+                ignored.push_back(e.name + "." + TextScanner::show(p.name));
     }
     if (!ignored.empty()) {
         std::string note = "ignored:";

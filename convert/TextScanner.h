@@ -5,6 +5,7 @@
 #pragma once
 
 #include "mesh/Error.h"
+#include "mesh/MessageText.h"
 
 #include <charconv>
 #include <cstdint>
@@ -109,13 +110,8 @@ class TextScanner {
         return std::uint64_t(v);
     }
 
-    // Quotes a token in an error message; hostile input may hold huge or binary tokens.
-    static std::string show(std::string_view token) {
-        std::string s;
-        for (char c : token.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-        if (token.size() > 40) s += "...";
-        return s;
-    }
+    // Quotes a token in a message; hostile input may hold huge or binary tokens.
+    static std::string show(std::string_view token) { return excerptForMessage(token); }
 
   private:
     static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }

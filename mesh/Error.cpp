@@ -1,6 +1,11 @@
 #include "Error.h"
 
+#include "mesh/MessageText.h"
+
 namespace mrmesh {
+
+Error::Error(ErrorKind kind, const std::string& message)
+    : std::runtime_error(escapeForMessage(message)), kind_(kind) {}
 
 void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset, const std::string& what) {
     throw Error(ErrorKind::Parse, file + ": byte " + std::to_string(byteOffset) + ": " + what);

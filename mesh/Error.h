@@ -1,5 +1,7 @@
 // Errors of the mesh pipeline (importers, cleaning, encoder). They are C++ exceptions inside
 // the library; the CLI maps each kind to its exit code. The decoder core does not use them.
+// Messages often quote the input (tokens, names, a JSON parser's excerpt), so every message
+// is escaped (mesh/MessageText.h) here, once for all the places that build one.
 #pragma once
 
 #include <cstdint>
@@ -17,7 +19,7 @@ enum class ErrorKind {
 
 class Error : public std::runtime_error {
   public:
-    Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+    Error(ErrorKind kind, const std::string& message);
     ErrorKind kind() const { return kind_; }
     int exitCode() const { return kind_ == ErrorKind::Mesh ? 1 : 2; }
 

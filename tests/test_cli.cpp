@@ -129,3 +129,10 @@ TEST_CASE("cliCompareMeshWithItselfIsZero") {
     CHECK(j["hausdorff"].get<double>() <= 1e-13 * j["diagonal"].get<double>());
     CHECK(j["rms"].get<double>() <= 1e-13 * j["diagonal"].get<double>());
 }
+
+TEST_CASE("cliErrorsCarryNoRawControlCharactersFromTheInput") {
+    CliResult r = runCli({"check", writeText("escape.obj", "v 0 0 0\nv 1 0 \x1b[2J\x9b\nf 1 2 3\n")});
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.find('\x1b') == std::string::npos);
+    CHECK_MESSAGE(r.err.find("'\\x1b[2J\\x9b'") != std::string::npos, r.err);
+}
