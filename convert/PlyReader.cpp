@@ -1,4 +1,6 @@
-// Stanford PLY importer: ascii, binary_little_endian and binary_big_endian.
+// Stanford PLY importer: ascii, binary_little_endian and binary_big_endian; faces from a
+// "face" element of polygons and from a "tristrips" element of triangle strips (Stanford's
+// and Cyberware's tools wrote their scans that way), or both.
 //
 // Hand-written rather than CGAL's reader: CGAL allocates from header counts without checking
 // them against the file size, reports no byte offset or line, and fixes which list count and
@@ -16,6 +18,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace mrmesh {
@@ -87,9 +90,9 @@ std::int64_t loadInt(PlyType t, const std::uint8_t* p, bool be) {
 }
 
 // What the reader does with a property. Red, Green, Blue: of a face or edge; Vertex1, Vertex2:
-// of an edge.
-enum class Role { Skip, X, Y, Z, FaceIndices, Red, Green, Blue, Vertex1, Vertex2 };
-constexpr std::size_t kRoleCount = 10;
+// of an edge; StripIndices: of the tristrips element.
+enum class Role { Skip, X, Y, Z, FaceIndices, Red, Green, Blue, Vertex1, Vertex2, StripIndices };
+constexpr std::size_t kRoleCount = 11;
 
 bool isCoordinate(Role r) {
     return r == Role::X || r == Role::Y || r == Role::Z;
@@ -131,7 +134,7 @@ struct PlyHeader {
     std::vector<PlyElement> elements;
     std::size_t dataOffset = 0;
     std::uint64_t dataLine = 0; // line of the first data record (ascii)
-    int vertexElement = -1, faceElement = -1;
+    int vertexElement = -1, faceElement = -1, stripElement = -1;
     int edgeElement = -1; // the first element named "edge"
 
     bool hasRoles(int element, std::initializer_list<Role> roles) const {
@@ -192,8 +195,9 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
             e.name = std::string(w[1]);
             e.count = TextScanner(bytes, name, 0, 0, lineNo).parseCount(w[2], "element count");
             e.headerLine = lineNo;
-            if (e.name == "vertex" || e.name == "face") {
-                int& slot = e.name == "vertex" ? h.vertexElement : h.faceElement;
+            if (e.name == "vertex" || e.name == "face" || e.name == "tristrips") {
+                int& slot = e.name == "vertex" ? h.vertexElement
+                                               : (e.name == "face" ? h.faceElement : h.stripElement);
                 if (slot >= 0) fail("duplicate element '" + e.name + "'");
                 slot = int(h.elements.size());
             }
@@ -223,12 +227,15 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
                 if (p.isList) fail("vertex property " + p.name + " must be a scalar");
                 p.role = p.name == "x" ? Role::X : (p.name == "y" ? Role::Y : Role::Z);
             }
-            if (e.name == "face" && p.isList && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+            const bool isStrips = e.name == "tristrips";
+            if ((e.name == "face" || isStrips) && p.isList &&
+                (p.name == "vertex_indices" || p.name == "vertex_index")) {
+                const Role indices = isStrips ? Role::StripIndices : Role::FaceIndices;
                 bool haveOne = false;
-                for (const PlyProperty& q : e.properties) haveOne = haveOne || q.role == Role::FaceIndices;
+                for (const PlyProperty& q : e.properties) haveOne = haveOne || q.role == indices;
                 if (!haveOne) {
-                    if (!plyTypeIsInteger(p.valueType)) fail("face index type must be an integer type");
-                    p.role = Role::FaceIndices;
+                    if (!plyTypeIsInteger(p.valueType)) fail(e.name + " index type must be an integer type");
+                    p.role = indices;
                 }
             }
             for (const PlyProperty& q : e.properties)
@@ -256,14 +263,69 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
     return h;
 }
 
+// A strip index that ends the current run. Writers stored -1; in an unsigned binary index type
+// that becomes the type's largest value (as OpenGL's fixed primitive restart index), and an
+// ascii file may write either.
+bool isStripRestart(std::int64_t index, PlyType type) {
+    switch (type) {
+    case PlyType::UInt8:
+        return index == -1 || index == 0xff;
+    case PlyType::UInt16:
+        return index == -1 || index == 0xffff;
+    case PlyType::UInt32:
+        return index == -1 || index == 0xffffffff;
+    default:
+        return index == -1;
+    }
+}
+
 struct ReadState {
+    ReadState(ImportedMesh& out_, const PlyHeader& header_) : out(out_), header(header_) {}
+
     ImportedMesh& out;
     const PlyHeader& header;
     std::vector<VertexId> corners;
-    std::uint64_t degenerateFaces = 0;
+    std::vector<VertexId> strip; // the strip being read, kInvalidId at each restart
+    std::uint64_t degenerateFaces = 0, faceTriangles = 0;
+    std::uint64_t strips = 0, stripTriangles = 0, shortRuns = 0;
     std::uint64_t droppedEdges = 0;
     std::array<double, kRoleCount> record{}; // the values of the record being read, by role
-    const bool faceColors = header.faceColors(), edges = header.edges(), edgeColors = header.edgeColors();
+    // Strip triangles have no face colour, and the viewer's colours must be one per triangle.
+    const bool faceColors = header.faceColors() && header.stripElement < 0;
+    const bool edges = header.edges(), edgeColors = header.edgeColors();
+
+    void appendFace() {
+        if (corners.size() < 3) {
+            ++degenerateFaces;
+            return;
+        }
+        const std::size_t before = out.mesh.triangles.size();
+        appendFan(out.mesh.triangles, corners);
+        faceTriangles += out.mesh.triangles.size() - before;
+    }
+
+    // Triangle k of a run is (v_k, v_k+1, v_k+2), the first two swapped for odd k: the strip
+    // turns the other way at every step, so this keeps every triangle wound like the first.
+    // A run of 3 vertices or more gives its triangles; shorter runs are counted, empty ones
+    // (restarts in a row, at the start or the end) are not.
+    void appendStrip() {
+        std::size_t runStart = 0;
+        for (std::size_t i = 0; i <= strip.size(); ++i) {
+            if (i < strip.size() && strip[i] != kInvalidId) continue;
+            const std::size_t runLength = i - runStart;
+            if (runLength > 0 && runLength < 3) ++shortRuns;
+            if (runLength >= 3) ++strips;
+            for (std::size_t k = 0; k + 2 < runLength; ++k) {
+                const VertexId* v = strip.data() + runStart + k;
+                if (k % 2 == 0)
+                    out.mesh.triangles.push_back({v[0], v[1], v[2]});
+                else
+                    out.mesh.triangles.push_back({v[1], v[0], v[2]});
+                ++stripTriangles;
+            }
+            runStart = i + 1;
+        }
+    }
 
     void startRecord() { record.fill(0); }
     // After each face or edge record: its colour and segment, for the viewer.
@@ -312,11 +374,16 @@ void checkCountsFitFile(const PlyHeader& h, std::uint64_t available, const std::
     }
 }
 
-VertexId checkedIndex(std::int64_t index, std::uint64_t vertexCount, auto fail) {
+VertexId checkedIndex(std::int64_t index, std::uint64_t vertexCount, const char* what, auto fail) {
     if (index < 0 || std::uint64_t(index) >= vertexCount)
-        fail("face index " + std::to_string(index) + " out of range (" + std::to_string(vertexCount) +
-             " vertices)");
+        fail(std::string(what) + " " + std::to_string(index) + " out of range (" +
+             std::to_string(vertexCount) + " vertices)");
     return VertexId(index);
+}
+
+// A strip value as read: kInvalidId for a restart, otherwise a checked index.
+VertexId checkedStripIndex(std::int64_t index, PlyType type, std::uint64_t vertexCount, auto fail) {
+    return isStripRestart(index, type) ? kInvalidId : checkedIndex(index, vertexCount, "strip index", fail);
 }
 
 void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, ReadState& s) {
@@ -328,9 +395,9 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
     for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
         const PlyElement& e = h.elements[ei];
         bool isVertex = int(ei) == h.vertexElement, isFace = int(ei) == h.faceElement;
-        bool isEdge = int(ei) == h.edgeElement && h.edges();
+        bool isEdge = int(ei) == h.edgeElement && h.edges(), isStrip = int(ei) == h.stripElement;
         const PlyProperty* colorType = redProperty(e);
-        if (!isVertex && !isFace && !isEdge && e.allScalar()) {
+        if (!isVertex && !isFace && !isEdge && !isStrip && e.allScalar()) {
             // The count was checked against the file size, so this product cannot overflow.
             in.skip(e.count * e.minBinaryRecordBytes(), ("element " + TextScanner::show(e.name)).c_str());
             continue;
@@ -363,6 +430,19 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
                 if (std::uint64_t(n) > in.remaining() / valueSize)
                     in.failAt(listStart,
                               "list of " + std::to_string(n) + " values runs past the end of the file");
+                if (p.role == Role::StripIndices) {
+                    s.strip.clear();
+                    for (std::int64_t k = 0; k < n; ++k) {
+                        std::int64_t idx = loadInt(p.valueType, bytes.data() + in.offset(), be);
+                        s.strip.push_back(
+                            checkedStripIndex(idx, p.valueType, vertexCount, [&](const std::string& what) {
+                                in.fail(what + " in strip " + std::to_string(r));
+                            }));
+                        in.skip(valueSize, "strip index");
+                    }
+                    s.appendStrip();
+                    continue;
+                }
                 if (p.role != Role::FaceIndices) {
                     in.skip(std::uint64_t(n) * valueSize, "list");
                     continue;
@@ -370,15 +450,13 @@ void readBinary(std::span<const std::uint8_t> bytes, const std::string& name, Re
                 s.corners.clear();
                 for (std::int64_t k = 0; k < n; ++k) {
                     std::int64_t idx = loadInt(p.valueType, bytes.data() + in.offset(), be);
-                    s.corners.push_back(checkedIndex(idx, vertexCount, [&](const std::string& what) {
-                        in.fail(what + " in face " + std::to_string(r));
-                    }));
+                    s.corners.push_back(
+                        checkedIndex(idx, vertexCount, "face index", [&](const std::string& what) {
+                            in.fail(what + " in face " + std::to_string(r));
+                        }));
                     in.skip(valueSize, "face index");
                 }
-                if (s.corners.size() < 3)
-                    ++s.degenerateFaces;
-                else
-                    appendFan(s.out.mesh.triangles, s.corners);
+                s.appendFace();
             }
             s.finishRecord(isFace, isEdge, colorType);
         }
@@ -418,18 +496,20 @@ void readAscii(std::span<const std::uint8_t> bytes, const std::string& name, Rea
                 if (std::uint64_t(n) > in.remaining() / 2 + 1)
                     fail("list of " + std::to_string(n) + " values runs past the end of the file");
                 if (p.role == Role::FaceIndices) s.corners.clear();
+                if (p.role == Role::StripIndices) s.strip.clear();
                 for (std::int64_t k = 0; k < n; ++k) {
                     std::string_view t = token("list value");
                     if (p.role == Role::FaceIndices)
-                        s.corners.push_back(checkedIndex(in.parseInt(t, "face index"), vertexCount, fail));
+                        s.corners.push_back(
+                            checkedIndex(in.parseInt(t, "face index"), vertexCount, "face index", fail));
+                    else if (p.role == Role::StripIndices)
+                        s.strip.push_back(
+                            checkedStripIndex(in.parseInt(t, "strip index"), p.valueType, vertexCount, fail));
                     else
                         in.parseDouble(t, "list value");
                 }
-                if (p.role != Role::FaceIndices) continue;
-                if (s.corners.size() < 3)
-                    ++s.degenerateFaces;
-                else
-                    appendFan(s.out.mesh.triangles, s.corners);
+                if (p.role == Role::FaceIndices) s.appendFace();
+                if (p.role == Role::StripIndices) s.appendStrip();
             }
             s.finishRecord(isFace, isEdge, colorType);
         }
@@ -456,31 +536,36 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
     }
     if (vertex.count >= kInvalidId) throwParseErrorAtLine(name, vertex.headerLine, "too many vertices");
     checkCountsFitFile(h, bytes.size() - h.dataOffset, name);
+    if (h.faceElement < 0 && h.stripElement < 0)
+        out.notes.push_back("no 'face' or 'tristrips' element: the file holds points only");
+    for (auto [element, role] :
+         {std::pair{h.faceElement, Role::FaceIndices}, std::pair{h.stripElement, Role::StripIndices}}) {
+        if (element < 0) continue;
+        const PlyElement& e = h.elements[std::size_t(element)];
+        bool hasIndices = false;
+        for (const PlyProperty& p : e.properties) hasIndices = hasIndices || p.role == role;
+        if (!hasIndices)
+            throwParseErrorAtLine(name, e.headerLine,
+                                  e.name + " element has no vertex_indices list property");
+    }
 
     out.mesh.positions.resize(std::size_t(vertex.count));
     out.verticesRead = vertex.count;
-    if (h.faceElement >= 0) {
-        const PlyElement& face = h.elements[std::size_t(h.faceElement)];
-        bool hasIndices = false;
-        for (const PlyProperty& p : face.properties) hasIndices = hasIndices || p.role == Role::FaceIndices;
-        if (!hasIndices)
-            throwParseErrorAtLine(name, face.headerLine, "face element has no vertex_indices list property");
-        out.facesRead = face.count;
-        out.mesh.triangles.reserve(std::size_t(face.count));
-    } else {
-        out.notes.push_back("no 'face' element: the file holds points only");
-    }
+    const std::uint64_t faceCount = h.faceElement >= 0 ? h.elements[std::size_t(h.faceElement)].count : 0;
+    out.mesh.triangles.reserve(std::size_t(faceCount));
 
-    ReadState s{out, h, {}, 0, 0, {}};
+    ReadState s{out, h};
     if (h.encoding == PlyEncoding::Ascii)
         readAscii(bytes, name, s);
     else
         readBinary(bytes, name, s);
+    // A strip's triangles are its faces as stored: each is a face of the surface.
+    out.facesRead = faceCount + s.stripTriangles;
 
     std::vector<std::string> ignored;
     for (std::size_t ei = 0; ei < h.elements.size(); ++ei) {
         const PlyElement& e = h.elements[ei];
-        bool known = int(ei) == h.vertexElement || int(ei) == h.faceElement;
+        bool known = int(ei) == h.vertexElement || int(ei) == h.faceElement || int(ei) == h.stripElement;
         if (!known) {
             ignored.push_back("element " + TextScanner::show(e.name));
             continue;
@@ -499,8 +584,13 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
         out.notes.push_back(std::to_string(s.droppedEdges) + " edges with out-of-range vertices not shown");
     if (s.degenerateFaces > 0)
         out.notes.push_back(std::to_string(s.degenerateFaces) + " faces with fewer than 3 corners ignored");
-    if (out.mesh.triangles.size() + s.degenerateFaces != out.facesRead)
+    if (s.faceTriangles + s.degenerateFaces != faceCount)
         out.notes.push_back("polygons triangulated as fans");
+    if (h.stripElement >= 0)
+        out.notes.push_back(std::to_string(s.strips) + " triangle strips (tristrips) read as " +
+                            std::to_string(s.stripTriangles) + " triangles");
+    if (s.shortRuns > 0)
+        out.notes.push_back(std::to_string(s.shortRuns) + " strip runs of fewer than 3 vertices ignored");
     return out;
 }
 

@@ -130,6 +130,36 @@ TEST_CASE("cliCompareMeshWithItselfIsZero") {
     CHECK(j["rms"].get<double>() <= 1e-13 * j["diagonal"].get<double>());
 }
 
+namespace {
+
+// The octahedron on the axes as two triangle strips with -1 restarts (tests/test_read_ply.cpp).
+const char* const kTristripsPly =
+    "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+    "property float z\nelement tristrips 2\nproperty list int int vertex_indices\n"
+    "end_header\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+    "12 0 2 4 1 3 -1 1 2 5 0 3 4\n9 -1 3 1 5 -1 -1 4 3 -1\n";
+
+} // namespace
+
+TEST_CASE("cliCheckCountsTheTrianglesOfATristripsPly") {
+    const std::string path = writeText("strips.ply", kTristripsPly);
+    CliResult r = runCli({"check", path, "--json"});
+    REQUIRE(r.exitCode == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["vertices_read"] == 6);
+    CHECK(j["faces_read"] == 8);
+    CHECK(j["triangles_read"] == 8);
+    CHECK(j["faces"] == 8);
+    CHECK(j["manifold"] == true);
+    CHECK(j["orientable"] == true);
+    CHECK(j["boundary_loops"] == 0);
+    CHECK(j["repairs"]["flipped_faces"] == 0);
+    CHECK(j["ok"] == true);
+    CliResult human = runCli({"check", path});
+    CHECK(human.exitCode == 0);
+    CHECK(human.out.find("6 vertices, 8 faces (8 triangles)") != std::string::npos);
+}
+
 TEST_CASE("cliErrorsCarryNoRawControlCharactersFromTheInput") {
     CliResult r = runCli({"check", writeText("escape.obj", "v 0 0 0\nv 1 0 \x1b[2J\x9b\nf 1 2 3\n")});
     CHECK(r.exitCode == 2);
