@@ -1,6 +1,7 @@
 // mrmesh check IN [--json]: read, clean, and describe a mesh; exit 0 when the encoder can take it.
 #include "cli/Command.h"
 #include "cli/Progress.h"
+#include "cli/ReadInput.h"
 #include "cli/Tolerance.h"
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
@@ -101,7 +102,7 @@ void printHuman(const nlohmann::json& j) {
 int runCheck(const CheckOptions& o, const Context& ctx) {
     Progress progress(ctx.quiet);
     progress.stage("reading " + o.input);
-    ImportedMesh imported = readMeshFile(o.input);
+    ImportedMesh imported = readInputMesh(o.input, ctx.quiet, &progress);
 
     progress.stage("cleaning");
     CleanOptions cleanOptions;
@@ -151,6 +152,7 @@ int runCheck(const CheckOptions& o, const Context& ctx) {
                          {"genus", genusJson(c.genus)}});
     j["component_details"] = comps;
     j["notes"] = imported.notes;
+    j["warnings"] = imported.warnings;
     j["ok"] = ok;
     j["reason"] = ok ? nlohmann::json(nullptr) : nlohmann::json(reason);
 

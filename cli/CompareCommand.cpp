@@ -2,6 +2,7 @@
 // as a report or as one JSON object. The meshes are measured as read: no cleaning, so the
 // numbers describe the files themselves.
 #include "cli/Command.h"
+#include "cli/ReadInput.h"
 #include "convert/MeshIO.h"
 #include "measure/SurfaceDistance.h"
 
@@ -93,8 +94,8 @@ void addCompareCommand(CLI::App& app, Context& ctx) {
                   "Print one JSON object instead of the report (printed even with --quiet; psnr is null "
                   "when infinite)");
     cmd->callback([args, &ctx] {
-        const ImportedMesh a = readMeshFile(args->pathA);
-        const ImportedMesh b = readMeshFile(args->pathB);
+        const ImportedMesh a = readInputMesh(args->pathA, ctx.quiet);
+        const ImportedMesh b = readInputMesh(args->pathB, ctx.quiet);
         const SurfaceDistance d = measureSurfaceDistance(a.mesh, b.mesh, args->options);
         if (args->json)
             std::cout << toJson(d, args->options.seed).dump() << "\n";

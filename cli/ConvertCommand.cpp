@@ -1,6 +1,7 @@
 // mrmesh convert IN OUT: between the mesh formats, chosen by extension.
 #include "cli/Command.h"
 #include "cli/Progress.h"
+#include "cli/ReadInput.h"
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
 #include "mesh/Error.h"
@@ -24,7 +25,7 @@ int runConvert(const ConvertOptions& o, const Context& ctx) {
                     o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
     Progress progress(ctx.quiet);
     progress.stage("reading " + o.input);
-    ImportedMesh imported = readMeshFile(o.input);
+    ImportedMesh imported = readInputMesh(o.input, ctx.quiet, &progress);
     TriangleMesh mesh = std::move(imported.mesh);
     if (o.clean) {
         progress.stage("cleaning");

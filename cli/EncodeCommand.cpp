@@ -45,7 +45,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     options.remesh.resampling.strategy = parseSampling(o.sampling);
 
     Progress progress(ctx.quiet);
-    EncoderInput input = readEncoderInput(o.input, progress);
+    EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
     const TriangleMesh& mesh = input.mesh;
     const double diagonal = input.diagonal, cleanSeconds = input.cleanSeconds;
     options.remesh.epsilon1 = eps1.absolute(diagonal);

@@ -1,5 +1,6 @@
 #include "cli/EncoderInput.h"
 
+#include "cli/ReadInput.h"
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
 #include "mesh/Error.h"
@@ -9,9 +10,9 @@
 
 namespace mrmesh::cli {
 
-EncoderInput readEncoderInput(const std::string& path, Progress& progress) {
+EncoderInput readEncoderInput(const std::string& path, Progress& progress, bool quiet) {
     progress.stage("reading " + path);
-    ImportedMesh imported = readMeshFile(path);
+    ImportedMesh imported = readInputMesh(path, quiet, &progress);
     progress.stage("cleaning");
     const auto start = std::chrono::steady_clock::now();
     EncoderInput in;

@@ -21,6 +21,7 @@ inline constexpr const char* kEncoderInputHelp =
     "Input mesh: .obj .ply .off .stl .gltf .glb .drc. A glTF's triangle primitives of the default scene are "
     "merged into one mesh with the node transforms applied; materials, UVs and colours are not carried";
 
-EncoderInput readEncoderInput(const std::string& path, Progress& progress);
+// The reader's warnings go to stderr unless `quiet`.
+EncoderInput readEncoderInput(const std::string& path, Progress& progress, bool quiet);
 
 } // namespace mrmesh::cli

@@ -51,7 +51,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     options.maxLevel = o.maxLevel;
 
     Progress progress(ctx.quiet);
-    EncoderInput input = readEncoderInput(o.input, progress);
+    EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
     const TriangleMesh& mesh = input.mesh;
     const double diagonal = input.diagonal;
     options.epsilon1 = eps1.absolute(diagonal);

@@ -4,6 +4,7 @@
 #include "cli/Command.h"
 #include "cli/MrmInput.h"
 #include "cli/PictureOptions.h"
+#include "cli/ReadInput.h"
 #include "convert/MeshIO.h"
 #include "mesh/DescribeVertex.h"
 #include "mesh/Error.h"
@@ -62,7 +63,7 @@ int runRender(const RenderCommandOptions& o, const Context& ctx) {
                       100.0 * decoder.errorBound() / diagonalOf(file.header));
         what = text;
     } else {
-        in = readMeshFile(o.input);
+        in = readInputMesh(o.input, ctx.quiet);
     }
     if (in.mesh.triangles.empty()) throwMeshError(o.input + ": nothing to render (no triangles)");
     // As every other command refuses them: a picture that silently leaves out the faces of a NaN

@@ -129,7 +129,7 @@ int runSheet(const SheetCommandOptions& o, const Context& ctx) {
     }
 
     Progress progress(ctx.quiet);
-    EncoderInput input = readEncoderInput(o.input, progress);
+    EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
     const TriangleMesh& mesh = input.mesh;
     const double diagonal = input.diagonal;
     EncodeOptions encode;

@@ -17,6 +17,9 @@ struct ImportedMesh {
     std::uint64_t facesRead = 0;    // faces as stored (polygons count once)
     std::string format;             // e.g. "obj", "ply binary_little_endian", "glb", "drc"
     std::vector<std::string> notes; // what was ignored or converted, for the report
+    // What the reader tolerated although the file breaks its format (a PLY header line that is
+    // no keyword): "FILE: line N: WHAT", escaped. The CLI prints them on stderr unless --quiet.
+    std::vector<std::string> warnings;
 
     // For viewing only (`mrmesh render`), from PLY files that carry them, such as the stages of
     // `mrmesh remesh --debug-dir`; empty otherwise, and ignored by everything that processes

@@ -4,7 +4,7 @@
 //          (convert/GltfWriter.h: one node, normals computed, buffer embedded in .gltf)
 // Errors: Error(Io) when the file cannot be read or written, Error(Parse) with the file
 // name and a line or byte offset when it is malformed, truncated or hostile. Input quoted in
-// a message is escaped (mesh/MessageText.h).
+// a message or warning is escaped (mesh/MessageText.h).
 #pragma once
 
 #include "convert/ImportedMesh.h"

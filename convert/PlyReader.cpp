@@ -136,6 +136,7 @@ struct PlyHeader {
     std::uint64_t dataLine = 0; // line of the first data record (ascii)
     int vertexElement = -1, faceElement = -1, stripElement = -1;
     int edgeElement = -1; // the first element named "edge"
+    std::vector<std::string> warnings;
 
     bool hasRoles(int element, std::initializer_list<Role> roles) const {
         if (element < 0) return false;
@@ -164,11 +165,16 @@ std::vector<std::string_view> splitLine(std::string_view line) {
     return words;
 }
 
+// Skipped header lines are reported one by one up to this many, then only counted: a binary
+// file whose end_header is missing would otherwise give one warning per "line" of its data.
+constexpr std::size_t kMaxHeaderWarnings = 8;
+
 PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& name) {
     TextScanner in(bytes, name);
     PlyHeader h;
     if (in.restOfLine() != "ply") in.fail("not a PLY file (first line must be 'ply')");
     bool haveFormat = false;
+    std::uint64_t skippedLines = 0;
     for (;;) {
         if (in.atEnd()) in.fail("header has no end_header line");
         std::uint64_t lineNo = in.line();
@@ -254,10 +260,19 @@ PlyHeader parseHeader(std::span<const std::uint8_t> bytes, const std::string& na
             }
             e.properties.push_back(std::move(p));
         } else {
-            fail("unknown header line '" + TextScanner::show(w[0]) + "'");
+            // Not a keyword: Blender 2.4 wrote "Created by Blender ..." without "comment". The
+            // lines that matter (format, element, property, end_header) are still checked.
+            if (++skippedLines <= kMaxHeaderWarnings)
+                h.warnings.push_back(messageAtLine(name, lineNo,
+                                                   "header line '" + TextScanner::show(line) +
+                                                       "' is not a PLY keyword; skipped"));
         }
     }
     if (!haveFormat) in.fail("header has no format line");
+    if (skippedLines > kMaxHeaderWarnings)
+        h.warnings.push_back(escapeForMessage(name + ": " +
+                                              std::to_string(skippedLines - kMaxHeaderWarnings) +
+                                              " more header lines that are not PLY keywords skipped"));
     h.dataOffset = in.offset();
     h.dataLine = in.line();
     return h;
@@ -526,6 +541,7 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
                      ? "ply ascii"
                      : (h.encoding == PlyEncoding::BinaryLittleEndian ? "ply binary_little_endian"
                                                                       : "ply binary_big_endian");
+    out.warnings = std::move(h.warnings);
     if (h.vertexElement < 0) throwParseError(name, "no 'vertex' element in the header");
     const PlyElement& vertex = h.elements[std::size_t(h.vertexElement)];
     for (Role need : {Role::X, Role::Y, Role::Z}) {

@@ -30,6 +30,8 @@ class Error : public std::runtime_error {
 // "FILE: byte N: WHAT" — a parse error that says where.
 [[noreturn]] void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset,
                                         const std::string& what);
+// "FILE: line N: WHAT", escaped: also the form of the readers' warnings, which are no Error.
+std::string messageAtLine(const std::string& file, std::uint64_t line, const std::string& what);
 // "FILE: line N: WHAT"
 [[noreturn]] void throwParseErrorAtLine(const std::string& file, std::uint64_t line, const std::string& what);
 // "FILE: WHAT"

@@ -160,6 +160,29 @@ TEST_CASE("cliCheckCountsTheTrianglesOfATristripsPly") {
     CHECK(human.out.find("6 vertices, 8 faces (8 triangles)") != std::string::npos);
 }
 
+TEST_CASE("cliPrintsReaderWarningsOnStderrUnlessQuiet") {
+    const std::string path = writeText("blender.ply", "ply\nformat ascii 1.0\nCreated by Blender 247\n"
+                                                      "element vertex 3\nproperty float x\nproperty float y\n"
+                                                      "property float z\nelement face 1\n"
+                                                      "property list uchar int vertex_indices\nend_header\n"
+                                                      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string warning =
+        "mrmesh: warning: " + path +
+        ": line 3: header line 'Created by Blender 247' is not a PLY keyword; skipped\n";
+    CliResult r = runCli({"check", path, "--json"});
+    CHECK(r.exitCode == 0);
+    CHECK_MESSAGE(r.err.find(warning) != std::string::npos, r.err);
+    auto j = nlohmann::json::parse(r.out);
+    REQUIRE(j["warnings"].size() == 1);
+    CHECK(j["warnings"][0].get<std::string>().find("Created by Blender 247") != std::string::npos);
+    CliResult converted = runCli({"convert", path, (tempDir() / "blender.obj").string()});
+    CHECK(converted.exitCode == 0);
+    CHECK_MESSAGE(converted.err.find(warning) != std::string::npos, converted.err);
+    CliResult quiet = runCli({"--quiet", "convert", path, (tempDir() / "blender.obj").string()});
+    CHECK(quiet.exitCode == 0);
+    CHECK_MESSAGE(quiet.err.empty(), quiet.err);
+}
+
 TEST_CASE("cliErrorsCarryNoRawControlCharactersFromTheInput") {
     CliResult r = runCli({"check", writeText("escape.obj", "v 0 0 0\nv 1 0 \x1b[2J\x9b\nf 1 2 3\n")});
     CHECK(r.exitCode == 2);

@@ -97,7 +97,7 @@ TEST_CASE("longInputTokensAreCutInTheError") {
     CHECK(msg.size() < 150);
 }
 
-TEST_CASE("plyHeaderTextIsEscapedInErrors") {
+TEST_CASE("plyHeaderTextIsEscapedInErrorsAndWarnings") {
     auto badFormat = bytesOf("ply\nformat bin\x1b]0;owned\x07\xc3(ary 1.0\nend_header\n");
     std::string msg = parseErrorMessage([&] { readPly(badFormat, "t.ply"); }, "t.ply");
     CHECK_MESSAGE(printableUtf8(msg), msg);
@@ -110,6 +110,16 @@ TEST_CASE("plyHeaderTextIsEscapedInErrors") {
     CHECK_MESSAGE(printableUtf8(msg), msg);
     CHECK(msg.find("element '\\x9b\\x1beeee") != std::string::npos);
     CHECK(msg.find("eee...'") != std::string::npos);
+
+    // A skipped line is quoted in the warning, as escaped as an error.
+    auto junk =
+        bytesOf("ply\nformat ascii 1.0\nby \x1b[1mBlender\xe9\t2.47\nelement vertex 3\nproperty float x\n"
+                "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    ImportedMesh m = readPly(junk, "t.ply");
+    REQUIRE(m.warnings.size() == 1);
+    CHECK_MESSAGE(printableUtf8(m.warnings[0]), m.warnings[0]);
+    CHECK(m.warnings[0].find("'by \\x1b[1mBlender\\xe9\\t2.47'") != std::string::npos);
 }
 
 TEST_CASE("plyElementNamesInNotesAreEscaped") {

@@ -141,6 +141,7 @@ void checkOctahedronFromStrips(const ImportedMesh& m) {
     CHECK(m.mesh.triangles == kOctahedronTriangles);
     CHECK(hasNoteContaining(m, "3 triangle strips (tristrips) read as 8 triangles"));
     CHECK(hasNoteContaining(m, "1 strip runs of fewer than 3 vertices ignored"));
+    CHECK(m.warnings.empty());
     CHECK(analyzeTopology(m.mesh).misorientedEdges == 0);
     CleanReport report;
     TriangleMesh cleaned = cleanMesh(m.mesh, CleanOptions{}, report);
@@ -277,6 +278,64 @@ TEST_CASE("plyReaderRefusesTristripsWithoutIndicesOrWithFloatIndices") {
                         "property list int float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
         },
         "t.ply");
+}
+
+TEST_CASE("plyReaderSkipsANonKeywordHeaderLineWithAWarning") {
+    // As Blender 2.4's exporter wrote its signature: without "comment".
+    ImportedMesh m =
+        readPlyText("ply\nformat ascii 1.0\n"
+                    "Created by Blender 2.47 - www.blender.org, source file: 'cube.blend'\n"
+                    "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nelement face 2\nproperty list uint8 int32 vertex_index\n"
+                    "end_header\n"
+                    "0 0 0 1\n1.5 0 0 1\n1.5 2.25 0 1\n0 2.25 -0.125 1\n4 0 1 2 3\n3 3 2 1\n");
+    checkKnownMesh(m);
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] ==
+          "t.ply: line 3: header line 'Created by Blender 2.47 - www.blender.org, source file: "
+          "'cube.blend'' is not a PLY keyword; skipped");
+}
+
+TEST_CASE("plyReaderStillRefusesBrokenHeadersAroundSkippedLines") {
+    const std::string junk = "Created by Blender 247\n";
+    // No "ply" magic: the non-keyword line does not make up for it.
+    parseErrorMessage([&] { readPlyText(junk + "format ascii 1.0\nelement vertex 0\nend_header\n"); },
+                      "t.ply");
+    // No format line.
+    std::string noFormat = parseErrorMessage(
+        [&] {
+            readPlyText("ply\n" + junk +
+                        "element vertex 1\nproperty float x\nproperty float y\nproperty float "
+                        "z\nend_header\n0 0 0\n");
+        },
+        "t.ply");
+    CHECK_MESSAGE(noFormat.find("no format line") != std::string::npos, noFormat);
+    // No end_header.
+    std::string noEnd = parseErrorMessage(
+        [&] { readPlyText("ply\nformat ascii 1.0\n" + junk + "element vertex 0\nproperty float x\n"); },
+        "t.ply");
+    CHECK_MESSAGE(noEnd.find("no end_header") != std::string::npos, noEnd);
+    // A bad property type.
+    std::string badType = parseErrorMessage(
+        [&] {
+            readPlyText("ply\nformat ascii 1.0\n" + junk +
+                        "element vertex 1\nproperty quad x\nend_header\n0\n");
+        },
+        "t.ply");
+    CHECK_MESSAGE(badType.find("line 5") != std::string::npos, badType);
+}
+
+TEST_CASE("plyReaderCapsTheWarningsOfManySkippedHeaderLines") {
+    const std::string magicAndFormat = "ply\nformat ascii 1.0\n";
+    std::string header = magicAndFormat;
+    for (int i = 0; i < 20; ++i) header += "junk line " + std::to_string(i) + "\n";
+    header += std::string(kAsciiHeader).substr(magicAndFormat.size());
+    ImportedMesh m = readPlyText(header + std::string("0 0 0 1\n1.5 0 0 1\n1.5 2.25 0 1\n"
+                                                      "0 2.25 -0.125 1\n4 0 1 2 3\n3 3 2 1\n"));
+    checkKnownMesh(m);
+    REQUIRE(m.warnings.size() == 9);
+    CHECK(m.warnings[7].find("line 10: header line 'junk line 7'") != std::string::npos);
+    CHECK(m.warnings[8] == "t.ply: 12 more header lines that are not PLY keywords skipped");
 }
 
 TEST_CASE("plyReaderReadsAsciiWithExtraPropertiesAndElements") {
