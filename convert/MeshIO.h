@@ -3,8 +3,9 @@
 //   write: .obj .ply (binary little-endian) .off .drc (exact float positions) .glb .gltf
 //          (convert/GltfWriter.h: one node, normals computed, buffer embedded in .gltf)
 // Errors: Error(Io) when the file cannot be read or written, Error(Parse) with the file
-// name and a line or byte offset when it is malformed, truncated or hostile. Input quoted in
-// a message or warning is escaped (mesh/MessageText.h).
+// name and a line or byte offset when it is malformed, truncated or hostile, Error(Mesh)
+// when a well-formed file cannot hold a triangle at all (a PLY with neither a face nor a
+// tristrips element). Input quoted in a message or warning is escaped (mesh/MessageText.h).
 #pragma once
 
 #include "convert/ImportedMesh.h"

@@ -552,8 +552,11 @@ ImportedMesh readPly(std::span<const std::uint8_t> bytes, const std::string& nam
     }
     if (vertex.count >= kInvalidId) throwParseErrorAtLine(name, vertex.headerLine, "too many vertices");
     checkCountsFitFile(h, bytes.size() - h.dataOffset, name);
+    // Decided by the header alone, so a point cloud is not read only to be refused. Mesh, as
+    // for an OBJ without faces: the file is fine, it just holds nothing to encode.
     if (h.faceElement < 0 && h.stripElement < 0)
-        out.notes.push_back("no 'face' or 'tristrips' element: the file holds points only");
+        throwMeshError(name + ": has no face or tristrips element (" + std::to_string(vertex.count) +
+                       " points and no triangles)");
     for (auto [element, role] :
          {std::pair{h.faceElement, Role::FaceIndices}, std::pair{h.stripElement, Role::StripIndices}}) {
         if (element < 0) continue;

@@ -183,6 +183,23 @@ TEST_CASE("cliPrintsReaderWarningsOnStderrUnlessQuiet") {
     CHECK_MESSAGE(quiet.err.empty(), quiet.err);
 }
 
+TEST_CASE("cliRefusesAPlyWithoutFacesWithExitOneAsAnObjWithoutFaces") {
+    CliResult ply =
+        runCli({"check", writeText("points.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                                 "property float x\nproperty float y\n"
+                                                 "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")});
+    CHECK(ply.exitCode == 1);
+    CHECK_MESSAGE(ply.err.find("points.ply: has no face or tristrips element") != std::string::npos, ply.err);
+    CliResult obj = runCli({"check", writeText("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n")});
+    CHECK(obj.exitCode == 1);
+    CHECK(obj.err.find("no faces left") != std::string::npos);
+    CHECK(runCli({"encode",
+                  writeText("points2.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                           "property float y\nproperty float z\nend_header\n0 0 0\n"),
+                  (tempDir() / "points.mrm").string()})
+              .exitCode == 1);
+}
+
 TEST_CASE("cliErrorsCarryNoRawControlCharactersFromTheInput") {
     CliResult r = runCli({"check", writeText("escape.obj", "v 0 0 0\nv 1 0 \x1b[2J\x9b\nf 1 2 3\n")});
     CHECK(r.exitCode == 2);

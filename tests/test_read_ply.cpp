@@ -338,6 +338,21 @@ TEST_CASE("plyReaderCapsTheWarningsOfManySkippedHeaderLines") {
     CHECK(m.warnings[8] == "t.ply: 12 more header lines that are not PLY keywords skipped");
 }
 
+TEST_CASE("plyReaderSaysAFileWithoutFaceOrTristripsHoldsNoTriangles") {
+    try {
+        readPlyText(
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n0 1\n");
+        FAIL("a PLY without faces must be refused");
+    } catch (const Error& e) {
+        // As for an OBJ without faces (`check` exits 1): the file is fine but holds no surface.
+        CHECK(e.kind() == ErrorKind::Mesh);
+        CHECK(e.exitCode() == 1);
+        CHECK(std::string(e.what()) == "t.ply: has no face or tristrips element (3 points and no triangles)");
+    }
+}
+
 TEST_CASE("plyReaderReadsAsciiWithExtraPropertiesAndElements") {
     ImportedMesh m = readPlyText("ply\r\n"
                                  "format ascii 1.0\r\n"
