@@ -5,8 +5,9 @@
 # checkpoint prefixes and a cut-off chunk (for the decoder also with BASE and SEGM contents
 # decompressed, needing zstd), small licence-compatible files of the shared mesh
 # folder when it is present (fuzz/README.md lists them and their licences), and a few
-# hand-written files for syntax the writers never produce (ASCII and big-endian PLY, OFF
-# comments and colours, OBJ relative indices and polygons, ASCII STL).
+# hand-written files for syntax the writers never produce (ASCII and big-endian PLY, PLY
+# triangle strips and a non-keyword header line, OFF comments and colours, OBJ relative
+# indices and polygons, ASCII STL).
 #
 #   scripts/fuzz-corpus.sh [BUILD_DIR]   (default: build; needs BUILD_DIR/mrmesh and python3)
 #
@@ -208,6 +209,41 @@ head = ("ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty double x\
         "property double z\nelement face 2\nproperty list uint8 uint32 vertex_indices\nend_header\n")
 body = b"".join(struct.pack(">3d", *p) for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)])
 body += struct.pack(">B3I", 3, 0, 1, 2) + struct.pack(">B3I", 3, 0, 2, 3)
+open(sys.argv[1], "wb").write(head.encode() + body)
+PY
+cat >"$corpus/import_ply/tristrips_mixed.ply" <<'END'
+ply
+format ascii 1.0
+Created by Blender 247 (no 'comment': skipped with a warning)
+comment an octahedron as triangle strips with -1 restarts, and two faces
+element vertex 6
+property float x
+property float y
+property float z
+element tristrips 2
+property list int int vertex_indices
+element face 2
+property list uchar int vertex_indices
+end_header
+1 0 0
+-1 0 0
+0 1 0
+0 -1 0
+0 0 1
+0 0 -1
+12 -1 4 1 3 -1 -1 1 2 5 0 3 4
+5 3 1 5 -1 2
+3 0 2 4
+3 2 1 4
+END
+python3 - "$corpus/import_ply/tristrips_big_endian.ply" <<'PY'
+import struct, sys
+head = ("ply\nformat binary_big_endian 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+        "property double z\nelement tristrips 2\nproperty list int16 uint32 vertex_indices\nend_header\n")
+body = b"".join(struct.pack(">3d", *p) for p in
+                [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)])
+for strip in ([0, 2, 4, 1, 3, -1, 1, 2, 5, 0, 3, 4], [-1, 3, 1, 5, -1, -1, 4, 3, -1]):
+    body += struct.pack(">h", len(strip)) + b"".join(struct.pack(">I", v & 0xffffffff) for v in strip)
 open(sys.argv[1], "wb").write(head.encode() + body)
 PY
 cat >"$corpus/import_off/comments_colours.off" <<'END'
