@@ -1,6 +1,7 @@
 // mrmesh check IN [--json]: read, clean, and describe a mesh; exit 0 when the encoder can take it.
 #include "cli/Command.h"
 #include "cli/Progress.h"
+#include "cli/ReadInput.h"
 #include "cli/Tolerance.h"
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
@@ -101,7 +102,7 @@ void printHuman(const nlohmann::json& j) {
 int runCheck(const CheckOptions& o, const Context& ctx) {
     Progress progress(ctx.quiet);
     progress.stage("reading " + o.input);
-    ImportedMesh imported = readMeshFile(o.input);
+    ImportedMesh imported = readInputMesh(o.input, ctx.quiet, &progress);
 
     progress.stage("cleaning");
     CleanOptions cleanOptions;
@@ -151,11 +152,13 @@ int runCheck(const CheckOptions& o, const Context& ctx) {
                          {"genus", genusJson(c.genus)}});
     j["component_details"] = comps;
     j["notes"] = imported.notes;
+    j["warnings"] = imported.warnings;
     j["ok"] = ok;
     j["reason"] = ok ? nlohmann::json(nullptr) : nlohmann::json(reason);
 
     if (o.json)
-        std::cout << j.dump(2) << "\n";
+        // A file name need not be UTF-8, which JSON strings must be.
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else if (!ctx.quiet)
         printHuman(j);
     if (!ok) std::fprintf(stderr, "mrmesh: %s: %s\n", o.input.c_str(), reason.c_str());

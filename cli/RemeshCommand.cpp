@@ -54,7 +54,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     options.refinement.featureAngle = parseFeatureAngle(o.featureAngle);
 
     Progress progress(ctx.quiet);
-    EncoderInput input = readEncoderInput(o.input, progress);
+    EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
     const TriangleMesh& mesh = input.mesh;
     const double diagonal = input.diagonal;
     options.epsilon1 = eps1.absolute(diagonal);

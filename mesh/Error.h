@@ -1,5 +1,7 @@
 // Errors of the mesh pipeline (importers, cleaning, encoder). They are C++ exceptions inside
 // the library; the CLI maps each kind to its exit code. The decoder core does not use them.
+// Messages often quote the input (tokens, names, a JSON parser's excerpt), so every message
+// is escaped (mesh/MessageText.h) here, once for all the places that build one.
 #pragma once
 
 #include <cstdint>
@@ -17,7 +19,7 @@ enum class ErrorKind {
 
 class Error : public std::runtime_error {
   public:
-    Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+    Error(ErrorKind kind, const std::string& message);
     ErrorKind kind() const { return kind_; }
     int exitCode() const { return kind_ == ErrorKind::Mesh ? 1 : 2; }
 
@@ -28,6 +30,8 @@ class Error : public std::runtime_error {
 // "FILE: byte N: WHAT" — a parse error that says where.
 [[noreturn]] void throwParseErrorAtByte(const std::string& file, std::uint64_t byteOffset,
                                         const std::string& what);
+// "FILE: line N: WHAT", escaped: also the form of the readers' warnings, which are no Error.
+std::string messageAtLine(const std::string& file, std::uint64_t line, const std::string& what);
 // "FILE: line N: WHAT"
 [[noreturn]] void throwParseErrorAtLine(const std::string& file, std::uint64_t line, const std::string& what);
 // "FILE: WHAT"
