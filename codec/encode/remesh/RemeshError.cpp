@@ -4,8 +4,11 @@
 #include "mesh/Error.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <sstream>
+#include <thread>
 
 namespace mrmesh {
 
@@ -18,14 +21,17 @@ struct ParamEdge {
     Vec3 xa, xb;
 };
 
+// One per thread; the per-face maxima go to the shared report's arrays, each face written by
+// the one thread that evaluates it.
 struct Accumulator {
     RemeshErrorReport report;
+    double* faceMax = nullptr;
+    Barycentric* faceWhere = nullptr;
     void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
         ++report.pointsEvaluated;
-        double& faceMax = report.maxErrorOfBaseFace[face];
-        if (!(error <= faceMax)) {
-            faceMax = error;
-            report.whereInBaseFace[face] = toBarycentric(p);
+        if (!(error <= faceMax[face])) {
+            faceMax[face] = error;
+            faceWhere[face] = toBarycentric(p);
         }
         // "!(error <= max)" lets a NaN win, so a broken evaluation can never hide in the bound.
         if (!(error <= report.maxError) || report.whereParam.baseFace == kInvalidId) {
@@ -60,72 +66,132 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
     const int side =
         std::clamp(int(std::ceil(std::sqrt(double(meshEdges.size() + knotEdges.size())))), 1, 2048);
     auto cell = [&](double x) { return std::clamp(int(std::floor(x * side)), 0, side - 1); };
-    struct Box {
-        int x0, y0, x1, y1;
+    // The cells an edge passes through, row by row (its u-range within each row's strip,
+    // widened against rounding): a fan of long edges around a hub costs the cells it crosses,
+    // not its bounding boxes' areas. Two edges that cross share the cell of their crossing,
+    // and are tested in every cell they share; a crossing evaluated twice changes no maximum.
+    const double slack = 1e-9 / side;
+    auto forCells = [&](const ParamEdge& e, auto&& f) {
+        const int y0 = cell(std::min(e.a.v, e.b.v)), y1 = cell(std::max(e.a.v, e.b.v));
+        const double dv = e.b.v - e.a.v;
+        for (int y = y0; y <= y1; ++y) {
+            double umin = std::min(e.a.u, e.b.u), umax = std::max(e.a.u, e.b.u);
+            if (y0 != y1 && dv != 0) {
+                double t0 = (double(y) / side - e.a.v) / dv, t1 = (double(y + 1) / side - e.a.v) / dv;
+                if (t0 > t1) std::swap(t0, t1);
+                if (y == y0 || y == y1) t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
+                t0 = std::clamp(t0, 0.0, 1.0), t1 = std::clamp(t1, 0.0, 1.0);
+                const double ua = e.a.u + t0 * (e.b.u - e.a.u), ub = e.a.u + t1 * (e.b.u - e.a.u);
+                umin = std::min(ua, ub), umax = std::max(ua, ub);
+            }
+            for (int x = cell(umin - slack); x <= cell(umax + slack); ++x) f(std::size_t(y) * side + x);
+        }
     };
-    auto box = [&](const ParamEdge& e) {
-        return Box{cell(std::min(e.a.u, e.b.u)), cell(std::min(e.a.v, e.b.v)), cell(std::max(e.a.u, e.b.u)),
-                   cell(std::max(e.a.v, e.b.v))};
-    };
-    std::vector<Box> meshBox(meshEdges.size()), knotBox(knotEdges.size());
     std::vector<std::vector<std::uint32_t>> meshInCell(std::size_t(side) * side),
         knotInCell(meshInCell.size());
-    for (std::uint32_t i = 0; i < meshEdges.size(); ++i) {
-        Box b = meshBox[i] = box(meshEdges[i]);
-        for (int y = b.y0; y <= b.y1; ++y)
-            for (int x = b.x0; x <= b.x1; ++x) meshInCell[std::size_t(y) * side + x].push_back(i);
+    for (std::uint32_t i = 0; i < meshEdges.size(); ++i)
+        forCells(meshEdges[i], [&](std::size_t c) { meshInCell[c].push_back(i); });
+    for (std::uint32_t i = 0; i < knotEdges.size(); ++i)
+        forCells(knotEdges[i], [&](std::size_t c) { knotInCell[c].push_back(i); });
+    for (std::size_t c = 0; c < meshInCell.size(); ++c) {
+        for (std::uint32_t i : meshInCell[c])
+            for (std::uint32_t j : knotInCell[c]) {
+                const ParamEdge& m = meshEdges[i];
+                const ParamEdge& k = knotEdges[j];
+                ParamPoint dm = m.b - m.a, dk = k.b - k.a;
+                double denom = cross(dm, dk);
+                // Parallel edges meet, if at all, along an overlap whose ends are endpoints,
+                // which are evaluated as vertices.
+                double scale = std::hypot(dm.u, dm.v) * std::hypot(dk.u, dk.v);
+                if (!(std::abs(denom) > 1e-14 * scale)) continue;
+                double s = cross(k.a - m.a, dk) / denom;
+                double t = cross(k.a - m.a, dm) / denom;
+                if (s < 0 || s > 1 || t < 0 || t > 1) continue;
+                Vec3 rho = (1 - s) * m.xa + s * m.xb;
+                Vec3 rhoJ = (1 - t) * k.xa + t * k.xb;
+                ++acc.report.crossings;
+                acc.add(distance(rho, rhoJ), rho, face, m.a + s * dm);
+            }
     }
-    for (std::uint32_t i = 0; i < knotEdges.size(); ++i) {
-        Box b = knotBox[i] = box(knotEdges[i]);
-        for (int y = b.y0; y <= b.y1; ++y)
-            for (int x = b.x0; x <= b.x1; ++x) knotInCell[std::size_t(y) * side + x].push_back(i);
-    }
-    for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) {
-            const std::size_t c = std::size_t(y) * side + x;
-            for (std::uint32_t i : meshInCell[c])
-                for (std::uint32_t j : knotInCell[c]) {
-                    // Both boxes contain every cell of their intersection: test the pair in its
-                    // lowest cell only.
-                    if (std::max(meshBox[i].x0, knotBox[j].x0) != x ||
-                        std::max(meshBox[i].y0, knotBox[j].y0) != y)
-                        continue;
-                    const ParamEdge& m = meshEdges[i];
-                    const ParamEdge& k = knotEdges[j];
-                    ParamPoint dm = m.b - m.a, dk = k.b - k.a;
-                    double denom = cross(dm, dk);
-                    // Parallel edges meet, if at all, along an overlap whose ends are endpoints,
-                    // which are evaluated as vertices.
-                    double scale = std::hypot(dm.u, dm.v) * std::hypot(dk.u, dk.v);
-                    if (!(std::abs(denom) > 1e-14 * scale)) continue;
-                    double s = cross(k.a - m.a, dk) / denom;
-                    double t = cross(k.a - m.a, dm) / denom;
-                    if (s < 0 || s > 1 || t < 0 || t > 1) continue;
-                    Vec3 rho = (1 - s) * m.xa + s * m.xb;
-                    Vec3 rhoJ = (1 - t) * k.xa + t * k.xb;
-                    ++acc.report.crossings;
-                    acc.add(distance(rho, rhoJ), rho, face, m.a + s * dm);
-                }
-        }
 }
 
 } // namespace
 
+namespace {
+void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, std::uint32_t face,
+                      Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                      std::vector<std::uint32_t>& knotSeen);
+} // namespace
+
 RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh) {
+    auto evaluateFace = [&](std::uint32_t face, Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                            std::vector<std::uint32_t>& knotSeen) {
+        evaluateFaceImpl(rho, remesh, face, acc, meshSeen, knotSeen);
+    };
+    const Parametrization& p = rho.parametrization();
+    const SubdivisionConnectivity& k = remesh.connectivity;
+    RemeshErrorReport result;
+    result.maxErrorOfBaseFace.assign(rho.baseFaceCount(), 0.0);
+    result.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
+    // Base faces are independent: threads take them in increasing order, each keeping the first
+    // of its largest errors, so that the merge below gives the sequential answer bit for bit.
+    const unsigned threads =
+        std::clamp(std::thread::hardware_concurrency(), 1u, std::max(1u, unsigned(rho.baseFaceCount() / 4)));
+    std::atomic<std::uint32_t> nextFace{0};
+    std::vector<Accumulator> accumulators(threads);
+    std::vector<std::exception_ptr> failures(threads);
+    auto work = [&](unsigned thread) {
+        try {
+            Accumulator& acc = accumulators[thread];
+            acc.faceMax = result.maxErrorOfBaseFace.data();
+            acc.faceWhere = result.whereInBaseFace.data();
+            // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
+            std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
+                knotSeen(k.vertexCount(), kInvalidId);
+            for (std::uint32_t face; (face = nextFace.fetch_add(1)) < rho.baseFaceCount();)
+                evaluateFace(face, acc, meshSeen, knotSeen);
+        } catch (...) {
+            failures[thread] = std::current_exception();
+            nextFace = rho.baseFaceCount();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failures)
+        if (e) std::rethrow_exception(e);
+    bool first = true;
+    for (const Accumulator& acc : accumulators) {
+        const RemeshErrorReport& r = acc.report;
+        result.pointsEvaluated += r.pointsEvaluated;
+        result.meshVertices += r.meshVertices;
+        result.knots += r.knots;
+        result.crossings += r.crossings;
+        if (r.whereParam.baseFace == kInvalidId) continue;
+        if (first || !(r.maxError <= result.maxError) ||
+            (r.maxError == result.maxError && r.whereParam.baseFace < result.whereParam.baseFace)) {
+            result.maxError = r.maxError;
+            result.where = r.where;
+            result.whereParam = r.whereParam;
+            first = false;
+        }
+    }
+    return result;
+}
+
+namespace {
+
+void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, std::uint32_t face,
+                      Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                      std::vector<std::uint32_t>& knotSeen) {
     const Parametrization& p = rho.parametrization();
     const SubdivisionConnectivity& k = remesh.connectivity;
     const int level = k.levels();
     const std::uint32_t perBase = 1u << (2 * level);
     const std::vector<Triangle>& fine = k.faces[level];
     const std::vector<Vec3>& knotPos = remesh.mesh.positions;
-    Accumulator acc;
-    acc.report.maxErrorOfBaseFace.assign(rho.baseFaceCount(), 0.0);
-    acc.report.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
-    // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
-    std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
-        knotSeen(k.vertexCount(), kInvalidId);
-
-    for (std::uint32_t face = 0; face < rho.baseFaceCount(); ++face) {
+    {
         const std::vector<FaceId>& meshFaces = rho.facesOfBaseFace(face);
         std::vector<ParamTriangle> knotTris(perBase);
         std::vector<Triangle> knotFaces(perBase);
@@ -186,8 +252,9 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
         }
         addCrossings(meshEdges, knotEdges, face, acc);
     }
-    return acc.report;
 }
+
+} // namespace
 
 LevelChoice chooseSubdivisionLevel(const ParametrizationQueries& rho, double epsilon1,
                                    const LevelChoiceOptions& options) {

@@ -23,7 +23,7 @@ struct RemeshErrorReport {
 // E = ρ − ρ^J is affine on every cell of the overlay π ∪ K^J, so ‖E‖ is convex there and its
 // maximum is at an overlay vertex: an M' vertex, a knot, or a crossing of an M' edge with a
 // K^J edge. All of them are evaluated, per base face, in O(|M'| + |K^J| + crossings) expected
-// time (edges are bucketed in a uniform grid, each pair tested in one cell only).
+// time (edges are bucketed into the cells of a uniform grid they pass through).
 RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh);
 
 struct LevelChoiceOptions {
