@@ -1,6 +1,6 @@
 // --feature-angle for the commands that remesh: the dihedral (and turning) angle above which
 // an edge is a crease and a vertex a corner the refinement of K⁰ makes a base vertex
-// (codec/encode/remesh/FeatureCorners.h). Degrees, or "off".
+// (codec/encode/remesh/refinement/FeatureCorners.h). Degrees, or "off".
 #pragma once
 
 #include "mesh/Error.h"

@@ -1,7 +1,7 @@
 // --sampling for the commands that remesh (Eck et al. §7, §7.1).
 #pragma once
 
-#include "codec/encode/remesh/Resampling.h"
+#include "codec/encode/remesh/resampling/Resampling.h"
 #include "mesh/Error.h"
 
 #include <string>

@@ -1,7 +1,7 @@
 // The Delaunay-like base complex of Eck et al. §5.2 built from real and synthetic meshes:
 // topology, simpliciality and the paths, checked from the output (support/BaseComplexChecks).
 #include "codec/encode/remesh/BuildParametrization.h"
-#include "codec/encode/remesh/MidpointSubdivision.h"
+#include "codec/encode/remesh/tiles/MidpointSubdivision.h"
 #include "mesh/HalfedgeMesh.h"
 #include "support/BaseComplexChecks.h"
 #include "support/Shapes.h"

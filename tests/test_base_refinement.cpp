@@ -1,10 +1,10 @@
 // Local refinement of the base complex (BaseRefinement.h): edge bisection with the new base
 // edges cut into M' and the changed charts re-mapped harmonically, and the remesher's use of
 // it when no J of the tiled K⁰ meets ε1.
-#include "codec/encode/remesh/BaseRefinement.h"
-#include "codec/encode/remesh/FeatureCorners.h"
-#include "codec/encode/remesh/ParametrizationQueries.h"
 #include "codec/encode/remesh/Remesher.h"
+#include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
+#include "codec/encode/remesh/refinement/BaseRefinement.h"
+#include "codec/encode/remesh/refinement/FeatureCorners.h"
 #include "measure/DistanceToSurface.h"
 #include "measure/SurfaceDistance.h"
 #include "mesh/Topology.h"

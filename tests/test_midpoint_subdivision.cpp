@@ -1,6 +1,6 @@
 // Exact midpoint 4-to-1 subdivision for coarse inputs of the §5.1 tiling.
-#include "codec/encode/remesh/MidpointSubdivision.h"
-#include "codec/encode/remesh/RefinedTiling.h"
+#include "codec/encode/remesh/tiles/MidpointSubdivision.h"
+#include "codec/encode/remesh/tiles/RefinedTiling.h"
 #include "mesh/HalfedgeMesh.h"
 #include "mesh/Topology.h"
 #include "support/Shapes.h"

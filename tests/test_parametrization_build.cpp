@@ -1,8 +1,8 @@
 // The parametrization of Eck et al. §6 built from meshes (buildParametrization): valid, on
 // M's surface, and usable end to end by the §7 resampling and error bound.
 #include "codec/encode/remesh/BuildParametrization.h"
-#include "codec/encode/remesh/MidpointSubdivision.h"
-#include "codec/encode/remesh/ParametrizationQueries.h"
+#include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
+#include "codec/encode/remesh/tiles/MidpointSubdivision.h"
 #include "support/BaseComplexChecks.h"
 #include "support/Shapes.h"
 #include "support/SharedMeshes.h"

@@ -1,4 +1,4 @@
-#include "codec/encode/remesh/ParametrizationQueries.h"
+#include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
 #include "mesh/Error.h"
 #include "support/Shapes.h"
 #include "support/SubdividedParametrization.h"

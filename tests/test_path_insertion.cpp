@@ -1,7 +1,7 @@
 // Cutting planar lines into a disk patch (§5.2's refinement of M along the Delaunay paths)
 // and the per-face retriangulation under it.
-#include "codec/encode/remesh/FaceRetriangulation.h"
-#include "codec/encode/remesh/PathInsertion.h"
+#include "codec/encode/remesh/paths/FaceRetriangulation.h"
+#include "codec/encode/remesh/paths/PathInsertion.h"
 #include "support/Shapes.h"
 
 #include <doctest/doctest.h>

@@ -1,8 +1,8 @@
-#include "codec/encode/remesh/BoundaryChords.h"
-#include "codec/encode/remesh/HarmonicMap.h"
-#include "codec/encode/remesh/PlanarLocator.h"
-#include "codec/encode/remesh/PolygonBoundary.h"
-#include "codec/encode/remesh/SegmentTracer.h"
+#include "codec/encode/remesh/maps/BoundaryChords.h"
+#include "codec/encode/remesh/maps/HarmonicMap.h"
+#include "codec/encode/remesh/maps/PolygonBoundary.h"
+#include "codec/encode/remesh/paths/PlanarLocator.h"
+#include "codec/encode/remesh/paths/SegmentTracer.h"
 #include "support/PatchShapes.h"
 #include "support/Shapes.h"
 

@@ -1,4 +1,4 @@
-#include "codec/encode/remesh/RemeshError.h"
+#include "codec/encode/remesh/resampling/RemeshError.h"
 #include "mesh/Error.h"
 #include "support/Shapes.h"
 #include "support/SubdividedParametrization.h"

@@ -1,4 +1,4 @@
-#include "codec/encode/remesh/Resampling.h"
+#include "codec/encode/remesh/resampling/Resampling.h"
 #include "mesh/Topology.h"
 #include "support/Shapes.h"
 #include "support/SubdividedParametrization.h"

@@ -1,4 +1,4 @@
-#include "codec/encode/remesh/SubdivisionConnectivity.h"
+#include "codec/encode/remesh/resampling/SubdivisionConnectivity.h"
 #include "mesh/Topology.h"
 #include "support/SubdividedParametrization.h"
 

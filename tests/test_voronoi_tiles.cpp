@@ -1,9 +1,9 @@
 // Voronoi-like tiles (Eck et al. §5.1): the tilings are checked against properties computed
 // here from the faces alone, independently of the library's own condition checks.
-#include "codec/encode/remesh/DualGraph.h"
-#include "codec/encode/remesh/RefinedTiling.h"
-#include "codec/encode/remesh/SiteSelection.h"
-#include "codec/encode/remesh/VoronoiTiles.h"
+#include "codec/encode/remesh/tiles/DualGraph.h"
+#include "codec/encode/remesh/tiles/RefinedTiling.h"
+#include "codec/encode/remesh/tiles/SiteSelection.h"
+#include "codec/encode/remesh/tiles/VoronoiTiles.h"
 #include "mesh/HalfedgeMesh.h"
 #include "mesh/Topology.h"
 #include "support/ReadForTests.h"

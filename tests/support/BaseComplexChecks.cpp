@@ -1,8 +1,8 @@
 // Independent checks of base complexes and parametrizations built from meshes (§5.2-§7).
 #include "support/BaseComplexChecks.h"
 
-#include "codec/encode/remesh/ParametrizationQueries.h"
-#include "codec/encode/remesh/RemeshError.h"
+#include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
+#include "codec/encode/remesh/resampling/RemeshError.h"
 #include "convert/MeshIO.h"
 #include "measure/DistanceToSurface.h"
 #include "mesh/Clean.h"

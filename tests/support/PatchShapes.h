@@ -1,7 +1,7 @@
 // Disk patches for the harmonic-map tests: planar, curved and deliberately awkward ones.
 #pragma once
 
-#include "codec/encode/remesh/DiskPatch.h"
+#include "codec/encode/remesh/maps/DiskPatch.h"
 #include "mesh/HalfedgeMesh.h"
 #include "support/Shapes.h"
 

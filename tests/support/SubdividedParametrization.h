@@ -3,7 +3,7 @@
 // and M' is that lattice mapped onto a surface by a smooth function.
 #pragma once
 
-#include "codec/encode/remesh/Parametrization.h"
+#include "codec/encode/remesh/parametrization/Parametrization.h"
 
 #include <functional>
 #include <string>

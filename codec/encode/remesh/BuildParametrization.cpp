@@ -1,8 +1,8 @@
 // The remeshing front end, Eck et al. §5-6 (see the header for the stages and fallbacks).
 #include "codec/encode/remesh/BuildParametrization.h"
 
-#include "codec/encode/remesh/ParametrizationQueries.h"
-#include "codec/encode/remesh/RegionParametrization.h"
+#include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
+#include "codec/encode/remesh/parametrization/RegionParametrization.h"
 #include "mesh/Error.h"
 #include "mesh/Topology.h"
 

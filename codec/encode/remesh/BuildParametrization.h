@@ -8,9 +8,9 @@
 // Straightening skips (and counts) edges it cannot straighten.
 #pragma once
 
-#include "codec/encode/remesh/Parametrization.h"
-#include "codec/encode/remesh/RefinedTiling.h"
-#include "codec/encode/remesh/StraightenEdges.h"
+#include "codec/encode/remesh/parametrization/Parametrization.h"
+#include "codec/encode/remesh/paths/StraightenEdges.h"
+#include "codec/encode/remesh/tiles/RefinedTiling.h"
 
 #include <cstdint>
 #include <string>

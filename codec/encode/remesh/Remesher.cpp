@@ -1,7 +1,7 @@
 // The remeshing pipeline of Eck et al. §3-7 as one call, in a local frame when needed.
 #include "codec/encode/remesh/Remesher.h"
 
-#include "codec/encode/remesh/FeatureCorners.h"
+#include "codec/encode/remesh/refinement/FeatureCorners.h"
 #include "mesh/Error.h"
 
 #include <algorithm>

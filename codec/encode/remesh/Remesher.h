@@ -3,9 +3,9 @@
 // connectivity, J the smallest level whose exact L∞ error (§7.2) is within ε1.
 #pragma once
 
-#include "codec/encode/remesh/BaseRefinement.h"
 #include "codec/encode/remesh/BuildParametrization.h"
-#include "codec/encode/remesh/RemeshError.h"
+#include "codec/encode/remesh/refinement/BaseRefinement.h"
+#include "codec/encode/remesh/resampling/RemeshError.h"
 
 #include <functional>
 #include <map>

@@ -1,0 +1,280 @@
+// Exact L∞ remeshing error over the overlay π ∪ K^J, and the subdivision level (Eck et al. §7.2).
+#include "codec/encode/remesh/resampling/RemeshError.h"
+
+#include "mesh/Error.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <thread>
+
+namespace mrmesh {
+
+namespace {
+
+// An edge inside one base face: its param endpoints and the 3D values at them of the
+// function that is linear along it (ρ for an M' edge, ρ^J for a K^J edge).
+struct ParamEdge {
+    ParamPoint a, b;
+    Vec3 xa, xb;
+};
+
+// One per thread; the per-face maxima go to the shared report's arrays, each face written by
+// the one thread that evaluates it.
+struct Accumulator {
+    RemeshErrorReport report;
+    double* faceMax = nullptr;
+    Barycentric* faceWhere = nullptr;
+    void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
+        ++report.pointsEvaluated;
+        if (!(error <= faceMax[face])) {
+            faceMax[face] = error;
+            faceWhere[face] = toBarycentric(p);
+        }
+        // "!(error <= max)" lets a NaN win, so a broken evaluation can never hide in the bound.
+        if (!(error <= report.maxError) || report.whereParam.baseFace == kInvalidId) {
+            report.maxError = error;
+            report.where = where;
+            report.whereParam = {face, toBarycentric(p)};
+        }
+    }
+};
+
+// Unique undirected edges of a set of triangles, as sorted vertex pairs and one side (3i+k).
+std::vector<std::uint32_t> uniqueEdgeSides(const std::vector<Triangle>& tris) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    keyed.reserve(3 * tris.size());
+    for (std::uint32_t i = 0; i < tris.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+            VertexId a = tris[i][k], b = tris[i][(k + 1) % 3];
+            keyed.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), 3 * i + k});
+        }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::uint32_t> sides;
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+        if (i == 0 || keyed[i].first != keyed[i - 1].first) sides.push_back(keyed[i].second);
+    return sides;
+}
+
+// Evaluates E at every crossing of an M' edge with a K^J edge.
+void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<ParamEdge>& knotEdges,
+                  std::uint32_t face, Accumulator& acc) {
+    if (meshEdges.empty() || knotEdges.empty()) return;
+    // The base face is the triangle u, v ≥ 0, u + v ≤ 1 of its frame.
+    const int side =
+        std::clamp(int(std::ceil(std::sqrt(double(meshEdges.size() + knotEdges.size())))), 1, 2048);
+    auto cell = [&](double x) { return std::clamp(int(std::floor(x * side)), 0, side - 1); };
+    // The cells an edge passes through, row by row (its u-range within each row's strip,
+    // widened against rounding): a fan of long edges around a hub costs the cells it crosses,
+    // not its bounding boxes' areas. Two edges that cross share the cell of their crossing,
+    // and are tested in every cell they share; a crossing evaluated twice changes no maximum.
+    const double slack = 1e-9 / side;
+    auto forCells = [&](const ParamEdge& e, auto&& f) {
+        const int y0 = cell(std::min(e.a.v, e.b.v)), y1 = cell(std::max(e.a.v, e.b.v));
+        const double dv = e.b.v - e.a.v;
+        for (int y = y0; y <= y1; ++y) {
+            double umin = std::min(e.a.u, e.b.u), umax = std::max(e.a.u, e.b.u);
+            if (y0 != y1 && dv != 0) {
+                double t0 = (double(y) / side - e.a.v) / dv, t1 = (double(y + 1) / side - e.a.v) / dv;
+                if (t0 > t1) std::swap(t0, t1);
+                if (y == y0 || y == y1) t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
+                t0 = std::clamp(t0, 0.0, 1.0), t1 = std::clamp(t1, 0.0, 1.0);
+                const double ua = e.a.u + t0 * (e.b.u - e.a.u), ub = e.a.u + t1 * (e.b.u - e.a.u);
+                umin = std::min(ua, ub), umax = std::max(ua, ub);
+            }
+            for (int x = cell(umin - slack); x <= cell(umax + slack); ++x) f(std::size_t(y) * side + x);
+        }
+    };
+    std::vector<std::vector<std::uint32_t>> meshInCell(std::size_t(side) * side),
+        knotInCell(meshInCell.size());
+    for (std::uint32_t i = 0; i < meshEdges.size(); ++i)
+        forCells(meshEdges[i], [&](std::size_t c) { meshInCell[c].push_back(i); });
+    for (std::uint32_t i = 0; i < knotEdges.size(); ++i)
+        forCells(knotEdges[i], [&](std::size_t c) { knotInCell[c].push_back(i); });
+    for (std::size_t c = 0; c < meshInCell.size(); ++c) {
+        for (std::uint32_t i : meshInCell[c])
+            for (std::uint32_t j : knotInCell[c]) {
+                const ParamEdge& m = meshEdges[i];
+                const ParamEdge& k = knotEdges[j];
+                ParamPoint dm = m.b - m.a, dk = k.b - k.a;
+                double denom = cross(dm, dk);
+                // Parallel edges meet, if at all, along an overlap whose ends are endpoints,
+                // which are evaluated as vertices.
+                double scale = std::hypot(dm.u, dm.v) * std::hypot(dk.u, dk.v);
+                if (!(std::abs(denom) > 1e-14 * scale)) continue;
+                double s = cross(k.a - m.a, dk) / denom;
+                double t = cross(k.a - m.a, dm) / denom;
+                if (s < 0 || s > 1 || t < 0 || t > 1) continue;
+                Vec3 rho = (1 - s) * m.xa + s * m.xb;
+                Vec3 rhoJ = (1 - t) * k.xa + t * k.xb;
+                ++acc.report.crossings;
+                acc.add(distance(rho, rhoJ), rho, face, m.a + s * dm);
+            }
+    }
+}
+
+} // namespace
+
+namespace {
+void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, std::uint32_t face,
+                      Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                      std::vector<std::uint32_t>& knotSeen);
+} // namespace
+
+RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh) {
+    auto evaluateFace = [&](std::uint32_t face, Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                            std::vector<std::uint32_t>& knotSeen) {
+        evaluateFaceImpl(rho, remesh, face, acc, meshSeen, knotSeen);
+    };
+    const Parametrization& p = rho.parametrization();
+    const SubdivisionConnectivity& k = remesh.connectivity;
+    RemeshErrorReport result;
+    result.maxErrorOfBaseFace.assign(rho.baseFaceCount(), 0.0);
+    result.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
+    // Base faces are independent: threads take them in increasing order, each keeping the first
+    // of its largest errors, so that the merge below gives the sequential answer bit for bit.
+    const unsigned threads =
+        std::clamp(std::thread::hardware_concurrency(), 1u, std::max(1u, unsigned(rho.baseFaceCount() / 4)));
+    std::atomic<std::uint32_t> nextFace{0};
+    std::vector<Accumulator> accumulators(threads);
+    std::vector<std::exception_ptr> failures(threads);
+    auto work = [&](unsigned thread) {
+        try {
+            Accumulator& acc = accumulators[thread];
+            acc.faceMax = result.maxErrorOfBaseFace.data();
+            acc.faceWhere = result.whereInBaseFace.data();
+            // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
+            std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
+                knotSeen(k.vertexCount(), kInvalidId);
+            for (std::uint32_t face; (face = nextFace.fetch_add(1)) < rho.baseFaceCount();)
+                evaluateFace(face, acc, meshSeen, knotSeen);
+        } catch (...) {
+            failures[thread] = std::current_exception();
+            nextFace = rho.baseFaceCount();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failures)
+        if (e) std::rethrow_exception(e);
+    bool first = true;
+    for (const Accumulator& acc : accumulators) {
+        const RemeshErrorReport& r = acc.report;
+        result.pointsEvaluated += r.pointsEvaluated;
+        result.meshVertices += r.meshVertices;
+        result.knots += r.knots;
+        result.crossings += r.crossings;
+        if (r.whereParam.baseFace == kInvalidId) continue;
+        if (first || !(r.maxError <= result.maxError) ||
+            (r.maxError == result.maxError && r.whereParam.baseFace < result.whereParam.baseFace)) {
+            result.maxError = r.maxError;
+            result.where = r.where;
+            result.whereParam = r.whereParam;
+            first = false;
+        }
+    }
+    return result;
+}
+
+namespace {
+
+void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, std::uint32_t face,
+                      Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
+                      std::vector<std::uint32_t>& knotSeen) {
+    const Parametrization& p = rho.parametrization();
+    const SubdivisionConnectivity& k = remesh.connectivity;
+    const int level = k.levels();
+    const std::uint32_t perBase = 1u << (2 * level);
+    const std::vector<Triangle>& fine = k.faces[level];
+    const std::vector<Vec3>& knotPos = remesh.mesh.positions;
+    {
+        const std::vector<FaceId>& meshFaces = rho.facesOfBaseFace(face);
+        std::vector<ParamTriangle> knotTris(perBase);
+        std::vector<Triangle> knotFaces(perBase);
+        for (std::uint32_t i = 0; i < perBase; ++i) {
+            FaceId t = face * perBase + i;
+            std::array<Barycentric, 3> c = faceKnots(remesh, rho, level, t);
+            knotTris[i] = {paramPoint(c[0]), paramPoint(c[1]), paramPoint(c[2])};
+            knotFaces[i] = fine[t];
+        }
+        ParamTriangleGrid knotGrid(knotTris);
+        auto rhoJ = [&](ParamPoint q) {
+            GridLocation g = knotGrid.locate(q);
+            if (g.triangle == kInvalidId)
+                throwMeshError("remesh error: a point of K⁰ lies in no triangle of K^J");
+            const Triangle& t = knotFaces[g.triangle];
+            return g.bary[0] * knotPos[t[0]] + g.bary[1] * knotPos[t[1]] + g.bary[2] * knotPos[t[2]];
+        };
+
+        // (i) M' vertices: ρ is their position.
+        std::vector<Triangle> meshTris;
+        meshTris.reserve(meshFaces.size());
+        for (FaceId f : meshFaces) {
+            meshTris.push_back(p.mesh.triangles[f]);
+            for (int c = 0; c < 3; ++c) {
+                VertexId v = p.mesh.triangles[f][c];
+                if (meshSeen[v] == face) continue;
+                meshSeen[v] = face;
+                ++acc.report.meshVertices;
+                ParamPoint q = paramPoint(p.cornerParams[3 * f + c]);
+                acc.add(distance(p.mesh.positions[v], rhoJ(q)), p.mesh.positions[v], face, q);
+            }
+        }
+        // (ii) knots: ρ^J interpolates ρ there, evaluated to catch a wrong knot position.
+        for (std::uint32_t i = 0; i < perBase; ++i)
+            for (int c = 0; c < 3; ++c) {
+                VertexId v = knotFaces[i][c];
+                if (knotSeen[v] == face) continue;
+                knotSeen[v] = face;
+                ++acc.report.knots;
+                BasePoint x{face, toBarycentric(knotTris[i][c])};
+                Vec3 onMesh = rho.position(rho.locateInFace(x));
+                acc.add(distance(onMesh, knotPos[v]), onMesh, face, knotTris[i][c]);
+            }
+        // (iii) crossings of M' edges with K^J edges.
+        std::vector<ParamEdge> meshEdges, knotEdges;
+        for (std::uint32_t s : uniqueEdgeSides(meshTris)) {
+            FaceId f = meshFaces[s / 3];
+            int c = int(s % 3), d = (c + 1) % 3;
+            meshEdges.push_back({paramPoint(p.cornerParams[3 * f + c]), paramPoint(p.cornerParams[3 * f + d]),
+                                 p.mesh.positions[p.mesh.triangles[f][c]],
+                                 p.mesh.positions[p.mesh.triangles[f][d]]});
+        }
+        for (std::uint32_t s : uniqueEdgeSides(knotFaces)) {
+            std::uint32_t i = s / 3;
+            int c = int(s % 3), d = (c + 1) % 3;
+            knotEdges.push_back(
+                {knotTris[i][c], knotTris[i][d], knotPos[knotFaces[i][c]], knotPos[knotFaces[i][d]]});
+        }
+        addCrossings(meshEdges, knotEdges, face, acc);
+    }
+}
+
+} // namespace
+
+LevelChoice chooseSubdivisionLevel(const ParametrizationQueries& rho, double epsilon1,
+                                   const LevelChoiceOptions& options) {
+    if (options.minLevel < 0 || options.maxLevel < options.minLevel)
+        throw Error(ErrorKind::Usage, "subdivision levels must satisfy 0 ≤ min ≤ max");
+    LevelChoice choice;
+    choice.remesh = resample(rho, options.minLevel, options.resampling);
+    double best = 0;
+    for (int j = options.minLevel;; ++j) {
+        choice.error = remeshError(rho, choice.remesh);
+        choice.errorPerLevel.push_back(choice.error.maxError);
+        best = j == options.minLevel ? choice.error.maxError : std::min(best, choice.error.maxError);
+        if (choice.error.maxError <= epsilon1) return choice;
+        if (j >= options.maxLevel) break;
+        refineRemesh(choice.remesh, rho, options.resampling);
+    }
+    std::ostringstream s;
+    s.precision(6);
+    s << "ε1 = " << epsilon1 << " cannot be met by level J ≤ " << options.maxLevel << ": best error " << best;
+    throwMeshError(s.str());
+}
+
+} // namespace mrmesh

@@ -1,0 +1,26 @@
+// The caller's side of the §5.1 site selection (Eck et al.): refine coarse meshes first,
+// retry on a finer mesh after a failure, and fall back to the original mesh as the base
+// complex when every attempt fails (the paper's fallback).
+#pragma once
+
+#include "codec/encode/remesh/tiles/MidpointSubdivision.h"
+#include "codec/encode/remesh/tiles/SiteSelection.h"
+
+namespace mrmesh {
+
+struct RefinedTiling {
+    TriangleMesh mesh;                // the mesh that was tiled: the input or a midpoint refinement
+    std::vector<FaceId> originalFace; // per face of mesh, the input face it lies in
+    std::uint32_t levels = 0;         // midpoint subdivisions applied
+    std::uint32_t attempts = 0;
+    VoronoiTiling tiling;           // satisfied, or the last attempt's failure
+    bool useOriginalAsBase = false; // no attempt succeeded: use the input itself as K^0
+};
+
+// Refines by refinementLevelsForTiling, then tiles; after a failure refines once more and
+// retries, up to rule.retryLevels times (coarse sliver meshes with many holes, such as
+// featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
+RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
+                                 const RefinementRule& rule = {});
+
+} // namespace mrmesh
