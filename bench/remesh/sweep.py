@@ -119,7 +119,8 @@ def cell(row):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--label", required=True)
+    ap.add_argument("--label")
+    ap.add_argument("--table-only", action="store_true", help="only rewrite SWEEP.md from the json files")
     ap.add_argument("--mrmesh", default="build/mrmesh")
     ap.add_argument("--meshes", default="../shared/meshes")
     ap.add_argument("--extra", default=None)
@@ -127,6 +128,11 @@ def main():
     ap.add_argument("--only", nargs="*")
     args = ap.parse_args()
     here = os.path.dirname(os.path.abspath(__file__))
+    if args.table_only:
+        write_table(here)
+        return
+    if not args.label:
+        ap.error("--label is required")
     items = inputs(args.meshes)
     if args.extra and os.path.isdir(args.extra):
         items += inputs(args.extra)
@@ -141,7 +147,11 @@ def main():
     machine = f"{platform.machine()} {os.cpu_count()} cores"
     json.dump({"label": args.label, "machine": machine, "rows": rows},
               open(os.path.join(here, f"sweep-{args.label}.json"), "w"), indent=1)
-    # SWEEP.md: every label's table, from the json files beside this script.
+    write_table(here)
+
+
+def write_table(here):
+    """SWEEP.md: every label's table, from the json files beside this script."""
     sections = []
     for fn in sorted(os.listdir(here)):
         if fn.startswith("sweep-") and fn.endswith(".json"):
