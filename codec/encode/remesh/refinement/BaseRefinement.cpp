@@ -193,9 +193,7 @@ void BaseComplexEditor::cutRegion(std::uint32_t f, int k, VertexId m, double t, 
         int zeros = 0, zeroAt = -1;
         for (int c = 0; c < 3; ++c)
             if (sign(s[c]) == 0) ++zeros, zeroAt = c;
-        auto put = [&](FaceId slot, const std::array<int, 3>& idx, const std::array<VertexId, 3>& v,
-                       const std::array<Barycentric, 3>& b) {
-            (void)idx;
+        auto put = [&](FaceId slot, const std::array<VertexId, 3>& v, const std::array<Barycentric, 3>& b) {
             if (slot == kInvalidId) {
                 addFace({v[0], v[1], v[2]}, f, b);
                 return;
@@ -207,8 +205,8 @@ void BaseComplexEditor::cutRegion(std::uint32_t f, int k, VertexId m, double t, 
             const int i = zeroAt, j = (i + 1) % 3, l = (i + 2) % 3;
             if (sign(s[j]) * sign(s[l]) >= 0) continue;
             auto [x, bx] = cross(j, l);
-            put(face, {}, {tri[i], tri[j], x}, {par[i], par[j], bx});
-            put(kInvalidId, {}, {tri[i], x, tri[l]}, {par[i], bx, par[l]});
+            put(face, {tri[i], tri[j], x}, {par[i], par[j], bx});
+            put(kInvalidId, {tri[i], x, tri[l]}, {par[i], bx, par[l]});
         } else if (zeros == 0) {
             int odd = -1;
             for (int c = 0; c < 3; ++c)
@@ -217,9 +215,9 @@ void BaseComplexEditor::cutRegion(std::uint32_t f, int k, VertexId m, double t, 
             const int i = odd, j = (i + 1) % 3, l = (i + 2) % 3;
             auto [x, bx] = cross(i, j);
             auto [y, by] = cross(l, i);
-            put(face, {}, {tri[i], x, y}, {par[i], bx, by});
-            put(kInvalidId, {}, {x, tri[j], tri[l]}, {bx, par[j], par[l]});
-            put(kInvalidId, {}, {x, tri[l], y}, {bx, par[l], by});
+            put(face, {tri[i], x, y}, {par[i], bx, by});
+            put(kInvalidId, {x, tri[j], tri[l]}, {bx, par[j], par[l]});
+            put(kInvalidId, {x, tri[l], y}, {bx, par[l], by});
         }
     }
     // Relabel by side, and write each face's params in its new base face's frame:

@@ -124,10 +124,6 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
 } // namespace
 
 RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh) {
-    auto evaluateFace = [&](std::uint32_t face, Accumulator& acc, std::vector<std::uint32_t>& meshSeen,
-                            std::vector<std::uint32_t>& knotSeen) {
-        evaluateFaceImpl(rho, remesh, face, acc, meshSeen, knotSeen);
-    };
     const Parametrization& p = rho.parametrization();
     const SubdivisionConnectivity& k = remesh.connectivity;
     RemeshErrorReport result;
@@ -149,7 +145,7 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
             std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
                 knotSeen(k.vertexCount(), kInvalidId);
             for (std::uint32_t face; (face = nextFace.fetch_add(1)) < rho.baseFaceCount();)
-                evaluateFace(face, acc, meshSeen, knotSeen);
+                evaluateFaceImpl(rho, remesh, face, acc, meshSeen, knotSeen);
         } catch (...) {
             failures[thread] = std::current_exception();
             nextFace = rho.baseFaceCount();
