@@ -2,11 +2,10 @@
 
 #include "measure/DistanceToSurface.h"
 #include "mesh/Error.h"
+#include "mesh/ParallelFor.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <random>
 #include <string>
@@ -206,23 +205,9 @@ DirectedSurfaceDistance measureDirected(const TriangleMesh& from, const std::vec
         chunks[c] = r;
     };
 
-    const int workers = int(std::min<std::uint64_t>(std::uint64_t(threadCount(options.threads)), chunkCount));
-    std::atomic<std::uint64_t> next{0};
-    std::vector<std::exception_ptr> failures(workers);
-    auto work = [&](int w) {
-        try {
-            for (std::uint64_t c; (c = next.fetch_add(1)) < chunkCount;) runChunk(c);
-        } catch (...) {
-            failures[w] = std::current_exception();
-            next = chunkCount; // the others stop at their next chunk
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : failures)
-        if (e) std::rethrow_exception(e);
+    const unsigned workers = unsigned(std::min<std::uint64_t>(std::uint64_t(threadCount(options.threads)),
+                                                              std::max<std::uint64_t>(1, chunkCount)));
+    parallelFor(chunkCount, workers, 1, [&](std::uint64_t c, unsigned) { runChunk(c); });
 
     DirectedSurfaceDistance result;
     double maxSquared = -1, sum = 0, sumSquared = 0;

@@ -68,7 +68,7 @@ TEST_CASE("splitBaseEdgesKeepsAValidParametrizationOfTheSameSurface") {
     // Every edge of base face 0, then the longest edge of one more face.
     std::vector<BaseEdgeSplit> splits;
     for (int k = 0; k < 3; ++k) splits.push_back({p.base.faces[0][k], p.base.faces[0][(k + 1) % 3], 0.5});
-    std::vector<std::uint32_t> more{r - 1};
+    std::vector<std::uint32_t> more{std::uint32_t(r - 1)};
     for (const BaseEdgeSplit& s : longestEdgesOf(p, more)) splits.push_back(s);
     BaseRefinementStats stats;
     const Parametrization q = splitBaseEdges(p, splits, {}, stats);

@@ -146,15 +146,29 @@ GridLocation ParamTriangleGrid::locate(ParamPoint p) const {
 std::vector<std::uint32_t> ParamTriangleGrid::candidatesInBox(ParamPoint lo, ParamPoint hi) const {
     std::vector<std::uint32_t> out;
     if (triangles_.empty()) return out;
+    // A triangle is in every cell it meets: each is reported once through per-thread marks
+    // of the current query (a sort of the duplicates cost a fifth of the resampling time).
+    struct Marks {
+        std::vector<std::uint32_t> query; // the query that last reported each triangle index
+        std::uint32_t current = 0;
+    };
+    thread_local Marks marks;
+    if (marks.query.size() < triangles_.size()) marks.query.resize(triangles_.size(), 0);
+    if (++marks.current == 0) {
+        std::fill(marks.query.begin(), marks.query.end(), 0);
+        marks.current = 1;
+    }
     const int x0 = cellX(lo.u), y0 = cellY(lo.v), x1 = cellX(hi.u), y1 = cellY(hi.v);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             std::size_t c = std::size_t(y) * nx_ + x;
-            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) out.push_back(cellItems_[k]);
+            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+                const std::uint32_t t = cellItems_[k];
+                if (marks.query[t] == marks.current) continue;
+                marks.query[t] = marks.current;
+                out.push_back(t);
+            }
         }
-    // A triangle is in the cells it meets, not in all of its box's: each once by sorting.
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 

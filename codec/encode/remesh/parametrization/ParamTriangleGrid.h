@@ -67,7 +67,8 @@ class ParamTriangleGrid {
     // to the triangle), so every point of the union is answered.
     GridLocation locate(ParamPoint p) const;
 
-    // Indices of the triangles whose bounding box may meet the box [lo, hi], each once.
+    // Indices of the triangles that may meet the box [lo, hi], each once, in the order of the
+    // cells they are first met in.
     std::vector<std::uint32_t> candidatesInBox(ParamPoint lo, ParamPoint hi) const;
 
   private:

@@ -2,13 +2,11 @@
 #include "codec/encode/remesh/resampling/RemeshError.h"
 
 #include "mesh/Error.h"
+#include "mesh/ParallelFor.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <sstream>
-#include <thread>
 
 namespace mrmesh {
 
@@ -131,32 +129,22 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
     result.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
     // Base faces are independent: threads take them in increasing order, each keeping the first
     // of its largest errors, so that the merge below gives the sequential answer bit for bit.
-    const unsigned threads =
-        std::clamp(std::thread::hardware_concurrency(), 1u, std::max(1u, unsigned(rho.baseFaceCount() / 4)));
-    std::atomic<std::uint32_t> nextFace{0};
+    const unsigned threads = parallelWorkers(rho.baseFaceCount(), 4);
     std::vector<Accumulator> accumulators(threads);
-    std::vector<std::exception_ptr> failures(threads);
-    auto work = [&](unsigned thread) {
-        try {
-            Accumulator& acc = accumulators[thread];
-            acc.faceMax = result.maxErrorOfBaseFace.data();
-            acc.faceWhere = result.whereInBaseFace.data();
-            // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
-            std::vector<std::uint32_t> meshSeen(p.mesh.vertexCount(), kInvalidId),
-                knotSeen(k.vertexCount(), kInvalidId);
-            for (std::uint32_t face; (face = nextFace.fetch_add(1)) < rho.baseFaceCount();)
-                evaluateFaceImpl(rho, remesh, face, acc, meshSeen, knotSeen);
-        } catch (...) {
-            failures[thread] = std::current_exception();
-            nextFace = rho.baseFaceCount();
+    for (Accumulator& acc : accumulators) {
+        acc.faceMax = result.maxErrorOfBaseFace.data();
+        acc.faceWhere = result.whereInBaseFace.data();
+    }
+    // Marks of the last base face a vertex was evaluated in (evaluated once per base face).
+    std::vector<std::vector<std::uint32_t>> meshSeen(threads), knotSeen(threads);
+    parallelFor(rho.baseFaceCount(), threads, 1, [&](std::uint64_t face, unsigned worker) {
+        Accumulator& acc = accumulators[worker];
+        if (meshSeen[worker].empty()) { // first face of this worker
+            meshSeen[worker].assign(p.mesh.vertexCount(), kInvalidId);
+            knotSeen[worker].assign(k.vertexCount(), kInvalidId);
         }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : failures)
-        if (e) std::rethrow_exception(e);
+        evaluateFaceImpl(rho, remesh, std::uint32_t(face), acc, meshSeen[worker], knotSeen[worker]);
+    });
     bool first = true;
     for (const Accumulator& acc : accumulators) {
         const RemeshErrorReport& r = acc.report;

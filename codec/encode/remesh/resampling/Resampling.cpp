@@ -4,10 +4,12 @@
 // by counting scattered samples; here both areas are computed exactly instead: ρ is affine
 // on every M' face, so the 3D area of a region of a base face is the sum, over M' faces, of
 // the param area of (region ∩ param triangle) times that face's density (3D area / param
-// area). The split parameter λ is then found by bisection, which is deterministic.
+// area). The split parameter λ is then found by a safeguarded false position, which is
+// deterministic.
 #include "codec/encode/remesh/resampling/Resampling.h"
 
 #include "mesh/Error.h"
+#include "mesh/ParallelFor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -176,12 +178,32 @@ double geometricSplit(const Remesh& r, const ParametrizationQueries& rho, Vertex
         return a - 0.5 * total;
     };
     double lo = o.minSplit, hi = 1 - o.minSplit;
-    if (excess(lo) >= 0) return lo;
-    if (excess(hi) <= 0) return hi;
+    double below = excess(lo), above = excess(hi);
+    if (below >= 0) return lo;
+    if (above <= 0) return hi;
     prune(lo, hi);
-    for (int i = 0; i < o.bisectionSteps; ++i) {
-        double mid = 0.5 * (lo + hi);
-        (excess(mid) < 0 ? lo : hi) = mid;
+    // The Illinois variant of false position: R is smooth between the λ where the line
+    // apex → x passes an M' vertex, so it converges superlinearly there, and halving the
+    // value kept twice stops one end from sticking. A step that does not halve the bracket
+    // is followed by a bisection, which bounds the steps by those of plain bisection.
+    int kept = 0; // +1: hi was kept by the last step, -1: lo was
+    bool bisectNext = false;
+    for (int i = 0; i < o.bisectionSteps && hi - lo > o.splitTolerance; ++i) {
+        const double width = hi - lo;
+        double mid = bisectNext ? 0.5 * (lo + hi) : lo - below * (width / (above - below));
+        if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+        const double value = excess(mid);
+        if (value == 0) return mid;
+        if (value < 0) {
+            lo = mid, below = value;
+            if (kept == 1) above *= 0.5;
+            kept = 1;
+        } else {
+            hi = mid, above = value;
+            if (kept == -1) below *= 0.5;
+            kept = -1;
+        }
+        bisectNext = !bisectNext && hi - lo > 0.5 * width;
         prune(lo, hi);
     }
     return 0.5 * (lo + hi);
@@ -236,8 +258,11 @@ void refineRemesh(Remesh& r, const ParametrizationQueries& rho, const Resampling
     r.knots.resize(end);
     r.splitParameter.resize(end);
     r.mesh.positions.resize(end);
-    // Every new knot depends on level-(J) knots only, so the order of this loop is irrelevant.
-    for (VertexId v = first; v < end; ++v) {
+    // Every new knot depends on knots of lower levels only, so the knots of a level are
+    // independent: each is written by the one worker that computes it, whatever the order.
+    const VertexId count = end - first;
+    parallelFor(count, parallelWorkers(count, 256), 64, [&](std::uint64_t i, unsigned) {
+        const VertexId v = first + VertexId(i);
         double lambda = geometric ? geometricSplit(r, rho, v, options) : 0.5;
         // Both parents lie in the closure of the first side's base face, so the knot is their
         // combination there; on a base edge this is the same edge fraction seen from either side.
@@ -245,11 +270,11 @@ void refineRemesh(Remesh& r, const ParametrizationQueries& rho, const Resampling
         std::uint32_t face = SubdivisionConnectivity::baseFaceOf(side / 3, level - 1);
         Barycentric a = knotIn(r, rho, k.parents[v][0], face), b = knotIn(r, rho, k.parents[v][1], face);
         BasePoint x{face, {}};
-        for (int i = 0; i < 3; ++i) x.bary[i] = (1 - lambda) * a[i] + lambda * b[i];
+        for (int c = 0; c < 3; ++c) x.bary[c] = (1 - lambda) * a[c] + lambda * b[c];
         r.knots[v] = rho.adjacency().canonical(x);
         r.splitParameter[v] = lambda;
         r.mesh.positions[v] = rho.evaluate(r.knots[v]);
-    }
+    });
     r.mesh.triangles = k.faces[level];
 }
 

@@ -23,7 +23,10 @@ struct ResamplingOptions {
     // slivers in K^J make later levels and the wavelet fit ill-conditioned. 0.1 bounds the
     // ratio of a child edge to its sibling by 9 per level.
     double minSplit = 0.1;
-    int bisectionSteps = 48; // halves the λ interval each step: 2^-48 is below rounding of K⁰ points
+    // The λ search stops when its bracket is below splitTolerance (below the rounding of K⁰
+    // points) or after bisectionSteps steps, which plain bisection would need for 2^-48.
+    double splitTolerance = 0x1p-46;
+    int bisectionSteps = 48;
 };
 
 struct Remesh {
