@@ -235,3 +235,73 @@ TEST_CASE("remeshFeatureAngleOptionTakesDegreesOrOffAndRefusesOtherValues") {
         CHECK(r.err.find("--feature-angle") != std::string::npos);
     }
 }
+
+TEST_CASE("splitsTowardsWorstPointsSplitTheLongestSideOfAFaceThatWouldOtherwiseThinOut") {
+    // Off-centre splits of a torus's base complex make faces whose sides differ a lot on M.
+    const BaseComplexBuild b = test::buildOrFail(test::torus(64, 24));
+    std::vector<BaseEdgeSplit> thin;
+    for (std::uint32_t f = 0; f < b.parametrization.base.faces.size(); f += 3)
+        thin.push_back({b.parametrization.base.faces[f][0], b.parametrization.base.faces[f][1], 0.12});
+    BaseRefinementStats stats;
+    const Parametrization p = splitBaseEdges(b.parametrization, thin, {}, stats);
+    REQUIRE(stats.edgesSplit > 0);
+    std::vector<std::uint32_t> all(p.base.faces.size());
+    for (std::uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+    const std::vector<std::array<double, 3>> side = baseSideLengthsOnMesh(p, all);
+    auto edgeOf = [&](std::uint32_t f, int k) {
+        const VertexId a = p.base.faces[f][k], c = p.base.faces[f][(k + 1) % 3];
+        return std::make_pair(std::min(a, c), std::max(a, c));
+    };
+    int longSideTaken = 0, cornerRuleKept = 0;
+    for (std::uint32_t f = 0; f < all.size(); ++f) {
+        const int longest = int(std::max_element(side[f].begin(), side[f].end()) - side[f].begin());
+        for (int corner = 0; corner < 3; ++corner) {
+            Barycentric near{0.04, 0.04, 0.04};
+            near[corner] = 0.92;
+            const std::uint32_t one[1] = {f};
+            const Barycentric where[1] = {near};
+            const std::vector<BaseEdgeSplit> s = splitsTowardsWorstPoints(p, one, where);
+            const double atCorner = std::max(side[f][corner], side[f][(corner + 2) % 3]);
+            if (side[f][longest] > 1.5 * atCorner) {
+                // The side opposite the corner is the longest: it is split, and only it.
+                REQUIRE(s.size() == 1);
+                CHECK(std::make_pair(std::min(s[0].from, s[0].to), std::max(s[0].from, s[0].to)) ==
+                      edgeOf(f, longest));
+                CHECK(s[0].fraction >= 0.25);
+                CHECK(s[0].fraction <= 0.75);
+                ++longSideTaken;
+            } else {
+                CHECK(s.size() == 2); // both sides at the corner
+                ++cornerRuleKept;
+            }
+        }
+    }
+    MESSAGE(longSideTaken << " corner cases split the long side, " << cornerRuleKept
+                          << " kept the corner rule");
+    CHECK(longSideTaken > 0);
+    CHECK(cornerRuleKept > 0);
+}
+
+TEST_CASE("remesherConvergesNearAFanOfNeedles" * doctest::test_suite("slow")) {
+    // drc_car has triangles 170 times longer than wide meeting at a few vertices. Splits
+    // towards the worst point alone once made ever thinner base faces there without lowering
+    // the error (exit 1 after 11 rounds at 1,715 base faces).
+    const std::string path = test::requireSharedMesh("drc_car.drc");
+    if (path.empty()) return;
+    const TriangleMesh m = test::readCleanMesh(path);
+    const double diagonal = surfaceBoundingBox(m).diagonal();
+    RemeshOptions o;
+    o.epsilon1 = 0.005 * diagonal;
+    const RemeshResult r = remeshMesh(m, o);
+    MESSAGE("drc_car at 0.5%: " << r.base.parametrization.base.faces.size() << " base faces (from "
+                                << r.refinement.baseFacesBefore << "), J = " << r.remesh.level() << ", "
+                                << r.refinement.rounds << " rounds");
+    CHECK_FALSE(r.base.stats.usedTrivial);
+    CHECK(r.remesh.level() >= 2);
+    CHECK(r.error.maxError <= o.epsilon1);
+    CHECK(r.remesh.mesh.faceCount() <= 100 * m.faceCount());
+    SurfaceDistanceOptions so;
+    so.samplesPerSurface = 200'000;
+    const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
+    CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+}

@@ -384,12 +384,10 @@ Parametrization refineBaseComplex(const Parametrization& p, std::span<const Vert
     return editor.finish(harmonic, stats);
 }
 
-namespace {
-
 // Length on M of each side of each wanted base face: the M' edges on side k are the region's
 // boundary edges whose two corners have a zero coordinate for the opposite corner k + 2.
-std::vector<std::array<double, 3>> sideLengths(const Parametrization& p,
-                                               std::span<const std::uint32_t> baseFaces) {
+std::vector<std::array<double, 3>> baseSideLengthsOnMesh(const Parametrization& p,
+                                                         std::span<const std::uint32_t> baseFaces) {
     std::vector<bool> wanted(p.base.faces.size(), false);
     for (std::uint32_t f : baseFaces)
         if (f < wanted.size()) wanted[f] = true;
@@ -409,6 +407,8 @@ std::vector<std::array<double, 3>> sideLengths(const Parametrization& p,
     }
     return side;
 }
+
+namespace {
 
 class SplitList {
   public:
@@ -431,7 +431,7 @@ int longestSide(const std::array<double, 3>& side) {
 
 std::vector<BaseEdgeSplit> longestEdgesOf(const Parametrization& p,
                                           std::span<const std::uint32_t> baseFaces) {
-    const std::vector<std::array<double, 3>> side = sideLengths(p, baseFaces);
+    const std::vector<std::array<double, 3>> side = baseSideLengthsOnMesh(p, baseFaces);
     SplitList out;
     for (std::uint32_t f : baseFaces)
         if (f < side.size()) out.add(p, f, longestSide(side[f]), 0.5);
@@ -444,31 +444,47 @@ std::vector<BaseEdgeSplit> splitsTowardsWorstPoints(const Parametrization& p,
     // Within this share of the face of a corner (its coordinate at least 1 − this), the worst
     // point is the corner's; within this of a side, the side's.
     constexpr double kNearCorner = 0.25, kNearSide = 0.2;
-    const std::vector<std::array<double, 3>> side = sideLengths(p, baseFaces);
+    // A side that the rules below would choose is replaced by the face's longest side when that
+    // is longer on M by this factor. Without it a worst point that stays near one corner or
+    // one short side makes ever thinner faces that keep their long side, and the error, as
+    // they are (longest-edge bisection, Rivara 1984, never lets faces degenerate so).
+    constexpr double kLongerSide = 1.5;
+    const std::vector<std::array<double, 3>> side = baseSideLengthsOnMesh(p, baseFaces);
     SplitList out;
     for (std::size_t i = 0; i < baseFaces.size(); ++i) {
         const std::uint32_t f = baseFaces[i];
         if (f >= side.size()) continue;
         const Barycentric& b = worstPoint[i];
+        const int longest = longestSide(side[f]);
+        // The fraction along side k of the worst point's projection from the opposite corner.
+        auto fractionOn = [&](int k, double lo, double hi) {
+            const double u = b[k], w = b[(k + 1) % 3];
+            return u + w > 0 ? std::clamp(w / (u + w), lo, hi) : 0.5;
+        };
+        auto splitLongestInstead = [&](double chosen) {
+            if (!(side[f][longest] > kLongerSide * chosen)) return false;
+            out.add(p, f, longest, fractionOn(longest, 0.25, 0.75));
+            return true;
+        };
         const int corner = int(std::max_element(b.begin(), b.end()) - b.begin());
         if (b[corner] >= 1 - kNearCorner) {
             // Sides k = corner (corner → next) and k = corner + 2 (previous → corner).
-            out.add(p, f, corner, 0.5);
-            out.add(p, f, (corner + 2) % 3, 0.5);
+            const int k1 = corner, k2 = (corner + 2) % 3;
+            if (splitLongestInstead(std::max(side[f][k1], side[f][k2]))) continue;
+            out.add(p, f, k1, 0.5);
+            out.add(p, f, k2, 0.5);
             continue;
         }
         const int far = int(std::min_element(b.begin(), b.end()) - b.begin());
         if (b[far] <= kNearSide) {
             const int k = (far + 1) % 3; // side k runs from corner k to k + 1, opposite corner `far`
-            const double t = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
-            out.add(p, f, k, std::clamp(t, 0.1, 0.9));
+            if (splitLongestInstead(side[f][k])) continue;
+            out.add(p, f, k, fractionOn(k, 0.1, 0.9));
             continue;
         }
         // Inside: the new base edge from the corner opposite the longest side runs through the
         // worst point, which a later round can then make a base vertex.
-        const int k = longestSide(side[f]);
-        const double t = b[(k + 1) % 3] / (b[k] + b[(k + 1) % 3]);
-        out.add(p, f, k, std::clamp(t, 0.2, 0.8));
+        out.add(p, f, longest, fractionOn(longest, 0.2, 0.8));
     }
     return out.take();
 }

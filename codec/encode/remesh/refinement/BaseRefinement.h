@@ -53,6 +53,11 @@ Parametrization refineBaseComplex(const Parametrization& p, std::span<const Vert
                                   std::span<const BaseEdgeSplit> splits, const HarmonicMapOptions& harmonic,
                                   BaseRefinementStats& stats);
 
+// For each listed base face, the length on M of its sides k = 0, 1, 2 (side k runs from
+// corner k to corner k + 1); zeros for the faces not listed.
+std::vector<std::array<double, 3>> baseSideLengthsOnMesh(const Parametrization& p,
+                                                         std::span<const std::uint32_t> baseFaces);
+
 // For each listed base face, the edge whose path on M is longest, at its midpoint (fraction
 // 0.5); an edge shared by two listed faces is listed once.
 std::vector<BaseEdgeSplit> longestEdgesOf(const Parametrization& p, std::span<const std::uint32_t> baseFaces);
@@ -61,7 +66,10 @@ std::vector<BaseEdgeSplit> longestEdgesOf(const Parametrization& p, std::span<co
 // point is (barycentrics): a worst point near a side is split off there (the side is split at
 // the point's fraction along it, which lands on an M' vertex when one is near, so a corner of
 // the boundary or of a crease becomes a base vertex); one near a corner shrinks both sides at
-// that corner; one inside the face splits its longest side. Each edge is listed once.
+// that corner; one inside the face splits its longest side. When the face's longest side is
+// 1.5 times as long on M as the side(s) so chosen, the longest is split instead (through the
+// worst point's projection), so that faces never thin out around a long side. Each edge is
+// listed once.
 std::vector<BaseEdgeSplit> splitsTowardsWorstPoints(const Parametrization& p,
                                                     std::span<const std::uint32_t> baseFaces,
                                                     std::span<const Barycentric> worstPoint);
