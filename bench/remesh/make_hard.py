@@ -8,7 +8,7 @@
 - cube_fine.obj: a cube with each face a 16 x 16 grid: creases and corners only.
 - l_sheet.obj: a flat L-shaped sheet: boundary corners (five convex, one reflex).
 - slivers.obj: a wavy height field whose grid cells are split at a point 1e-7 of a cell from their
-  diagonal, so that a quarter of its triangles are slivers that cleaning keeps.
+  diagonal (in 3D), so that a quarter of its triangles are slivers that cleaning keeps.
 - genus20.obj: a voxel slab with 4 x 5 through-holes, faces subdivided: a genus-20 solid.
 - multi_scan_1m.obj (with --big): ten noisy spheres of about 100k faces each, several with
   holes cut out: a million faces in ten components with boundary loops.
@@ -40,7 +40,7 @@ class Mesh:
 
     def write(self, path):
         with open(path, "w") as out:
-            out.write("".join("v %.9g %.9g %.9g\n" % p for p in self.v))
+            out.write("".join("v %.17g %.17g %.17g\n" % p for p in self.v))
             out.write("".join("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in self.f))
 
 
@@ -100,10 +100,13 @@ def main():
         for j in range(n):
             x0, x1, y0, y1 = i / n, (i + 1) / n, j / n, (j + 1) / n
             a, b, c, d = m.vid(P(x0, y0)), m.vid(P(x1, y0)), m.vid(P(x1, y1)), m.vid(P(x0, y1))
-            # e is 1e-7 of a cell off the diagonal a-c inside (a, b, c): (c, a, e) is a sliver.
+            # e is 1e-7 of a cell off the 3D segment a-c, towards b: (c, a, e) is a sliver.
             t = 0.3 + 0.4 * rnd.random()
-            ex, ey = x0 + t / n + 1e-7 / n, y0 + t / n - 1e-7 / n
-            e = m.vid(P(ex, ey))
+            pa, pb, pc = P(x0, y0), P(x1, y0), P(x1, y1)
+            q = tuple(pa[k] + t * (pc[k] - pa[k]) for k in range(3))
+            w = tuple(pb[k] - q[k] for k in range(3))
+            lw = math.sqrt(sum(x * x for x in w))
+            e = m.vid(tuple(q[k] + w[k] * 1e-7 / (n * lw) for k in range(3)))
             m.f += [(a, b, e), (b, c, e), (c, a, e), (a, c, d)]
     m.write(os.path.join(out, "slivers.obj"))
 

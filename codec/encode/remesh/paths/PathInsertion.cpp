@@ -264,6 +264,16 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             return {p.f};
         }
     };
+    auto describe = [](const RawPoint& p) {
+        switch (p.kind) {
+        case RawPoint::Kind::Vertex:
+            return "vertex " + std::to_string(p.v);
+        case RawPoint::Kind::Edge:
+            return "edge " + std::to_string(p.a) + "-" + std::to_string(p.b) + " at " + std::to_string(p.t);
+        default:
+            return "face " + std::to_string(p.f);
+        }
+    };
     for (std::size_t l = 0; l < raw.size(); ++l)
         for (std::size_t i = 0; i + 1 < raw[l].size(); ++i) {
             const RawPoint &p = raw[l][i], &q = raw[l][i + 1];
@@ -280,8 +290,8 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             std::sort(fq.begin(), fq.end());
             std::set_intersection(fp.begin(), fp.end(), fq.begin(), fq.end(), std::back_inserter(common));
             if (common.size() != 1) {
-                out.problem = "consecutive points of line " + std::to_string(l) + " share " +
-                              std::to_string(common.size()) + " faces";
+                out.problem = "consecutive points of line " + std::to_string(l) + " (" + describe(p) + ", " +
+                              describe(q) + ") share " + std::to_string(common.size()) + " faces";
                 return out;
             }
             segments[common[0]].emplace_back(out.paths[l][i], out.paths[l][i + 1]);

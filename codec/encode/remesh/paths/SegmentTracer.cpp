@@ -136,53 +136,59 @@ TracedSegment SegmentTracer::trace(const Vec2& from, const Vec2& to) const {
         Feature next;
         VertexId alongVertex = kInvalidId;
         double alongT = INFINITY;
-        for (const FaceId* it = begin; it != end && !through; ++it) {
-            const FaceId g = *it;
-            const Triangle& t = tris[g];
-            const std::array<int, 3> s{sign(t[0]), sign(t[1]), sign(t[2])};
-            const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
-            if (pos && neg) {
-                // Candidates are kept apart from exit/next: a face that is not passed through must
-                // not overwrite an along-edge step found in an earlier face.
-                double exitT = -INFINITY;
-                PathCrossing faceExit;
-                Feature faceNext;
-                for (int k = 0; k < 3; ++k) {
-                    const VertexId a = t[k], b = t[(k + 1) % 3];
-                    if (s[k] == 0) {
-                        const double tv = paramOf(uv[a]);
-                        if (tv > exitT)
-                            exitT = tv, faceExit = vertexCrossing(a, tv),
-                            faceNext = {Feature::Kind::Vertex, g, k, a};
-                    } else if (s[(k + 1) % 3] == -s[k]) {
-                        const double da = lineDistance(a), db = lineDistance(b);
-                        PathCrossing c = edgeCrossing(a, b, da / (da - db), 0.0);
-                        c.segmentParameter = paramOf(c.uv);
-                        if (c.segmentParameter > exitT)
-                            exitT = c.segmentParameter, faceExit = c,
-                            faceNext = {Feature::Kind::Edge, g, k, kInvalidId};
+        // A face is passed through when the segment leaves it more than epsT ahead. When no
+        // face qualifies, the segment may still go on: from a sliver's apex within tol of its
+        // long edge, the segment crosses that edge less than epsT ahead and goes on beyond it,
+        // in a face the apex is not in. The search is then repeated accepting any advance.
+        for (const double minAdvance : {epsT, 0.0}) {
+            if (through || along) break;
+            for (const FaceId* it = begin; it != end && !through; ++it) {
+                const FaceId g = *it;
+                const Triangle& t = tris[g];
+                const std::array<int, 3> s{sign(t[0]), sign(t[1]), sign(t[2])};
+                const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0, neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
+                if (pos && neg) {
+                    // Candidates are kept apart from exit/next: a face that is not passed through must
+                    // not overwrite an along-edge step found in an earlier face.
+                    double exitT = -INFINITY;
+                    PathCrossing faceExit;
+                    Feature faceNext;
+                    for (int k = 0; k < 3; ++k) {
+                        const VertexId a = t[k], b = t[(k + 1) % 3];
+                        if (s[k] == 0) {
+                            const double tv = paramOf(uv[a]);
+                            if (tv > exitT)
+                                exitT = tv, faceExit = vertexCrossing(a, tv),
+                                faceNext = {Feature::Kind::Vertex, g, k, a};
+                        } else if (s[(k + 1) % 3] == -s[k]) {
+                            const double da = lineDistance(a), db = lineDistance(b);
+                            PathCrossing c = edgeCrossing(a, b, da / (da - db), 0.0);
+                            c.segmentParameter = paramOf(c.uv);
+                            if (c.segmentParameter > exitT)
+                                exitT = c.segmentParameter, faceExit = c,
+                                faceNext = {Feature::Kind::Edge, g, k, kInvalidId};
+                        }
                     }
-                }
-                if (exitT > tNow + epsT) through = true, face = g, exit = faceExit, next = faceNext;
-            } else if (at.kind != Feature::Kind::Face) {
-                for (int k = 0; k < 3; ++k) {
-                    if (s[k] != 0 || s[(k + 1) % 3] != 0) continue;
-                    // Edge k lies on the line; it must contain the current point.
-                    const bool containsHere = at.kind == Feature::Kind::Vertex
-                                                  ? (t[k] == at.vertex || t[(k + 1) % 3] == at.vertex)
-                                                  : (g == at.face && k == at.k);
-                    if (!containsHere) continue;
-                    for (VertexId v : {t[k], t[(k + 1) % 3]}) {
-                        const double tv = paramOf(uv[v]);
-                        if (v != at.vertex && tv > tNow + epsT && tv < alongT) {
-                            along = true, alongT = tv, alongVertex = v;
-                            next = {Feature::Kind::Vertex, g, k, v};
+                    if (exitT > tNow + minAdvance) through = true, face = g, exit = faceExit, next = faceNext;
+                } else if (at.kind != Feature::Kind::Face) {
+                    for (int k = 0; k < 3; ++k) {
+                        if (s[k] != 0 || s[(k + 1) % 3] != 0) continue;
+                        // Edge k lies on the line; it must contain the current point.
+                        const bool containsHere = at.kind == Feature::Kind::Vertex
+                                                      ? (t[k] == at.vertex || t[(k + 1) % 3] == at.vertex)
+                                                      : (g == at.face && k == at.k);
+                        if (!containsHere) continue;
+                        for (VertexId v : {t[k], t[(k + 1) % 3]}) {
+                            const double tv = paramOf(uv[v]);
+                            if (v != at.vertex && tv > tNow + epsT && tv < alongT) {
+                                along = true, alongT = tv, alongVertex = v;
+                                next = {Feature::Kind::Vertex, g, k, v};
+                            }
                         }
                     }
                 }
             }
         }
-
         if (through) {
             out.faces.push_back(face);
             const double t = exit.segmentParameter;
