@@ -75,9 +75,9 @@ TEST_CASE("sliverSheetKeepsItsSliversThroughCleaning") {
 }
 
 TEST_CASE("harmonicMapOfASliverPatchIsAnEmbeddingWithExactOrientation") {
-    // The whole sheet as one disk onto the unit square: cotangent weights of the slivers are
-    // about −10^7 and fold the map; the solver must notice with the exact predicate and
-    // return an embedding with positive weights.
+    // The whole sheet as one disk onto the unit square: the slivers' cotangent weights are of
+    // order 10^6 in magnitude, of either sign; whatever weights the solver ends with, its map
+    // must embed by the exact test.
     const TriangleMesh m = sliverSheet(12);
     const DiskPatch patch = diskPatchFromMesh(m);
     // The four grid corners, in the loop's order, onto the unit square's corners.
