@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The installed static libraries may be linked into shared objects (the Python module, an
+# embedder's plugin), so all code is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(MRMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRMESH_FUZZ "Build fuzz/ as libFuzzer binaries (clang; build target mrmesh_fuzz_all)" OFF)
@@ -35,6 +38,11 @@ find_package(draco REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
+
+# <mrmesh/version.h>: the version macros, the same as `mrmesh --version`.
+set(MRMESH_GENERATED_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include)
+configure_file(cmake/version.h.in ${MRMESH_GENERATED_INCLUDE_DIR}/mrmesh/version.h @ONLY)
 
 add_subdirectory(format) # with codec/decode: the decoder core
 add_subdirectory(mesh)
@@ -46,6 +54,8 @@ add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(fuzz) # after the libraries it instruments
+
+include(cmake/mrmeshPackage.cmake) # install rules, CMake package, pkg-config
 
 if(BUILD_TESTING)
   find_package(doctest REQUIRED)

@@ -3,6 +3,8 @@
 #include "cli/Command.h"
 #include "mesh/Error.h"
 
+#include <mrmesh/version.h>
+
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -10,7 +12,7 @@
 int main(int argc, char** argv) {
     using namespace mrmesh;
     CLI::App app{"mrmesh: compressed multiresolution triangle meshes (Eck et al., SIGGRAPH 95)", "mrmesh"};
-    app.set_version_flag("--version", std::string("mrmesh ") + MRMESH_VERSION);
+    app.set_version_flag("--version", std::string("mrmesh ") + MRMESH_VERSION_STRING);
     app.require_subcommand(1);
     app.fallthrough();
 

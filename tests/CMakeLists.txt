@@ -39,3 +39,6 @@ add_test(NAME c_api_smoke COMMAND mrmesh_c_api_smoke ${CMAKE_CURRENT_BINARY_DIR}
 set_tests_properties(c_api_smoke PROPERTIES FIXTURES_REQUIRED c_api_sample PASS_REGULAR_EXPRESSION "^ok")
 # stb_image (reading back the renderer's PNGs): third-party code, its warnings are not ours.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/support/PngImage.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+# The installed tree with examples/ (label "install").
+add_subdirectory(install)

@@ -1,0 +1,25 @@
+# cmake -DBUILD=... -DPREFIX=... -P Install.cmake: a fresh `cmake --install BUILD --prefix PREFIX`.
+file(REMOVE_RECURSE "${PREFIX}")
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}" RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed: ${result}")
+endif()
+foreach(f bin/mrmesh include/mrmesh/mrmesh_decoder.h include/mrmesh/version.h
+          ${LIBDIR}/libmrmesh_decoder.a ${LIBDIR}/cmake/mrmesh/mrmeshConfig.cmake
+          ${LIBDIR}/cmake/mrmesh/mrmeshConfigVersion.cmake ${LIBDIR}/pkgconfig/mrmesh-decoder.pc)
+  if(NOT EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+# Relocatable: no path of the build or the source tree in the package files.
+file(GLOB_RECURSE package_files "${PREFIX}/${LIBDIR}/cmake/mrmesh/*" "${PREFIX}/${LIBDIR}/pkgconfig/*")
+foreach(f IN LISTS package_files)
+  file(READ "${f}" text)
+  foreach(tree "${BUILD}" "${SOURCE}" "${PREFIX}")
+    string(FIND "${text}" "${tree}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${f} names ${tree}: the package would not be relocatable")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "installed into ${PREFIX}")
