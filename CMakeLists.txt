@@ -47,9 +47,11 @@ configure_file(cmake/version.h.in ${MRMESH_GENERATED_INCLUDE_DIR}/mrmesh/version
 add_subdirectory(format) # with codec/decode: the decoder core
 add_subdirectory(mesh)
 add_subdirectory(codec/encode)
+add_subdirectory(api) # the public encoder API
 add_subdirectory(convert)
 add_subdirectory(measure)
 add_subdirectory(render)
+add_subdirectory(frontend) # shared by cli/ and python/
 
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -1,8 +1,8 @@
 // mrmesh check IN [--json]: read, clean, and describe a mesh; exit 0 when the encoder can take it.
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/Progress.h"
 #include "cli/ReadInput.h"
-#include "cli/Tolerance.h"
 #include "convert/MeshIO.h"
 #include "mesh/Clean.h"
 #include "mesh/Error.h"

@@ -1,8 +1,8 @@
 // mrmesh decode IN.mrm OUT: any level of detail, by level, tolerance, triangle or byte budget.
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/GltfLevel.h"
 #include "cli/MrmInput.h"
-#include "cli/Tolerance.h"
 #include "codec/decode/Decoder.h"
 #include "convert/DracoEncode.h"
 #include "convert/GltfWriter.h"

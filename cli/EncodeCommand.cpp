@@ -1,14 +1,13 @@
 // mrmesh encode IN OUT.mrm: clean, remesh (Eck et al. §3-7), analyse and compress (App. A).
+#include "api/EncodePipeline.h"
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/EncoderInput.h"
 #include "cli/FeatureAngleOption.h"
-#include "cli/MrmInput.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
-#include "cli/SamplingOption.h"
-#include "cli/Tolerance.h"
-#include "codec/encode/EncodeMesh.h"
 #include "convert/MeshIO.h"
+#include "frontend/Json.h"
 #include "mesh/Error.h"
 
 #include <nlohmann/json.hpp>
@@ -33,67 +32,32 @@ struct EncodeCommandOptions {
 };
 
 int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
-    Tolerance eps1 = parseTolerance(o.eps1, "--eps1"), eps2 = parseTolerance(o.eps2, "--eps2");
-    EncodeOptions options;
-    if (o.wavelet == "lifted")
-        options.progressive.wavelet = format::Wavelet::Lifted;
-    else if (o.wavelet == "lazy")
-        options.progressive.wavelet = format::Wavelet::Lazy;
-    else
-        throw Error(ErrorKind::Usage, "--wavelet: '" + o.wavelet + "' is not lifted or lazy");
-    if (o.maxLevel < 0 || o.maxLevel > 12)
-        throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
-    options.remesh.maxLevel = o.maxLevel;
-    options.remesh.refinement.featureAngle = parseFeatureAngle(o.featureAngle);
-    options.remesh.resampling.strategy = parseSampling(o.sampling);
+    const OptionNames names{"--eps1", "--eps2", "--max-level", "--feature-angle"};
+    EncoderOptions options;
+    options.eps1 = parseTolerance(o.eps1, names.eps1);
+    options.eps2 = parseTolerance(o.eps2, names.eps2);
+    options.wavelet = parseWavelet(o.wavelet, "--wavelet");
+    options.maxLevel = o.maxLevel;
+    options.featureAngleDegrees = parseFeatureAngle(o.featureAngle, names.featureAngle);
+    options.sampling = parseSampling(o.sampling, "--sampling");
+    checkEncoderOptions(options, names);
 
     Progress progress(ctx.quiet);
-    EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
-    const TriangleMesh& mesh = input.mesh;
-    const double diagonal = input.diagonal, cleanSeconds = input.cleanSeconds;
-    options.remesh.epsilon1 = eps1.absolute(diagonal);
-    options.compression.epsilon2 = eps2.absolute(diagonal);
-    if (!(options.remesh.epsilon1 > 0)) throw Error(ErrorKind::Usage, "--eps1 must be positive");
-    if (!(options.compression.epsilon2 > 0)) throw Error(ErrorKind::Usage, "--eps2 must be positive");
+    const EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
     options.name = std::filesystem::path(o.input).filename().string();
-
-    EncodeResult r = encodeMesh(mesh, options, [&](const std::string& name) { progress.stage(name); });
+    options.progress = [&](const std::string& name) {
+        progress.stage(name);
+        return true;
+    };
+    const EncodedMesh r = encodePrepared(input, options, names);
     progress.stage("writing " + o.output);
     writeFileBytes(o.output, r.bytes);
     progress.done();
 
-    const format::Checkpoint& last = r.file.checkpoints.back();
+    const EncoderStats& s = r.stats;
     if (!o.statsPath.empty()) {
-        nlohmann::json j;
+        nlohmann::json j = encodeStatsJson(s);
         j["input"] = o.input;
-        j["input_faces"] = mesh.triangles.size();
-        j["tiles"] = r.remesh.base.stats.tiles;
-        j["base_faces"] = r.file.header.baseFaceCount;
-        j["base_vertices"] = r.file.header.baseVertexCount;
-        j["level"] = r.file.header.levels;
-        j["remesh_faces"] = r.remesh.remesh.mesh.triangles.size();
-        j["wavelet"] = o.wavelet;
-        j["sampling"] = o.sampling;
-        j["coefficients"] = r.file.header.coefficientCount;
-        j["coefficient_candidates"] = r.compression.candidates;
-        j["faces"] = last.faces;
-        j["vertices"] = last.vertices;
-        j["bytes"] = r.bytes.size();
-        j["diagonal"] = diagonal;
-        j["eps1_requested"] = options.remesh.epsilon1;
-        j["eps1"] = r.file.header.epsilon1;
-        j["eps2"] = options.compression.epsilon2;
-        j["eps2_achieved"] = r.compression.error;
-        j["eps_bound"] = last.errorBound;
-        j["quantization_step"] = r.compression.step;
-        j["quantization_error"] = r.compression.quantizationError;
-        j["checkpoints"] = checkpointsJson(r.file.checkpoints);
-        nlohmann::json seconds;
-        seconds["clean"] = cleanSeconds;
-        for (const auto& [name, s] : r.remesh.seconds) seconds["remesh_" + name] = s;
-        for (const auto& [name, s] : r.seconds) seconds[name] = s;
-        seconds["total"] = r.seconds.at("total") + cleanSeconds;
-        j["seconds"] = seconds;
         j["peak_memory_bytes"] = peakMemoryBytes();
         std::ofstream f(o.statsPath);
         f << j.dump(2) << "\n";
@@ -103,10 +67,9 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
         std::fprintf(stderr,
                      "%s: %zu bytes; %u base faces, level %d, %llu coefficients, %llu faces; bound %.6g "
                      "(%.4g%% of diagonal) = eps1 %.6g + %.6g\n",
-                     o.output.c_str(), r.bytes.size(), r.file.header.baseFaceCount, r.file.header.levels,
-                     (unsigned long long)r.file.header.coefficientCount, (unsigned long long)last.faces,
-                     last.errorBound, 100.0 * last.errorBound / diagonal, r.file.header.epsilon1,
-                     last.errorBound - r.file.header.epsilon1);
+                     o.output.c_str(), r.bytes.size(), s.baseFaces, s.level,
+                     (unsigned long long)s.coefficients, (unsigned long long)s.faces, s.errorBound,
+                     100.0 * s.errorBound / s.diagonal, s.eps1, s.errorBound - s.eps1);
     return 0;
 }
 

@@ -1,19 +1,13 @@
-// The input of the commands that remesh (`remesh`, `encode`): read, cleaned as the encoder
-// needs it, and measured, with one set of messages for both.
+// The input of the commands that remesh (`remesh`, `encode`, `sheet`): read, then cleaned
+// and measured by api/EncoderInput.h, with one set of messages for all.
 #pragma once
 
+#include "api/EncoderInput.h"
 #include "cli/Progress.h"
-#include "mesh/TriangleMesh.h"
 
 #include <string>
 
 namespace mrmesh::cli {
-
-struct EncoderInput {
-    TriangleMesh mesh; // cleaned
-    double diagonal = 0;
-    double cleanSeconds = 0;
-};
 
 // Error(Mesh) when cleaning refuses the mesh or its diagonal overflows double.
 // The input positional's help, shared by remesh and encode.

@@ -1,9 +1,9 @@
 // mrmesh export IN.mrm OUT.glb|OUT.gltf --lods ...: a chain of levels of detail from one .mrm
 // file as one glTF with MSFT_lod, for engines that switch discrete LODs by screen coverage.
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/GltfLevel.h"
 #include "cli/MrmInput.h"
-#include "cli/Tolerance.h"
 #include "codec/decode/Decoder.h"
 #include "convert/GltfWriter.h"
 #include "convert/MeshIO.h"

@@ -1,9 +1,8 @@
 // mrmesh info IN.mrm: version, sizes per section and per level, the checkpoint table.
 #include "cli/Command.h"
-#include "cli/MrmInput.h"
+#include "frontend/Json.h"
+#include "frontend/MrmInput.h"
 #include "mesh/Error.h"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <memory>
@@ -22,40 +21,10 @@ int runInfo(const InfoCommandOptions& o, const Context&) {
     const format::Header& h = file.header;
     const double diagonal = diagonalOf(h);
     const format::Vector<format::Checkpoint>& cps = file.checkpoints;
-    std::vector<std::uint64_t> levelBytes(h.levels, 0), levelCoefficients(h.levels, 0);
-    for (std::size_t k = 1; k < cps.size(); ++k) {
-        levelBytes[cps[k].level] += cps[k].endOffset - cps[k - 1].endOffset;
-        levelCoefficients[cps[k].level] += cps[k].coefficients - cps[k - 1].coefficients;
-    }
+    const LevelSizes sizes = levelSizes(file);
     const char* wavelet = h.wavelet == format::Wavelet::Lifted ? "lifted" : "lazy";
     if (o.json) {
-        nlohmann::json j;
-        j["format_version"] = format::kFormatVersion;
-        j["name"] = file.name;
-        j["complete"] = file.complete;
-        j["wavelet"] = wavelet;
-        j["levels"] = h.levels;
-        j["base_vertices"] = h.baseVertexCount;
-        j["base_faces"] = h.baseFaceCount;
-        j["components"] = h.componentCount;
-        j["coefficients"] = h.coefficientCount;
-        j["diagonal"] = diagonal;
-        j["box_min"] = h.boxMin;
-        j["box_max"] = h.boxMax;
-        j["eps1"] = h.epsilon1;
-        j["eps2"] = h.epsilon2;
-        j["quantization_step"] = h.baseStep;
-        nlohmann::json sections = nlohmann::json::array();
-        for (const format::ChunkExtent& c : file.chunks)
-            sections.push_back({{"type", c.type}, {"offset", c.offset}, {"bytes", c.bytes}});
-        j["sections"] = sections;
-        nlohmann::json levels = nlohmann::json::array();
-        for (int l = 0; l < h.levels; ++l)
-            levels.push_back(
-                {{"level", l}, {"coefficients", levelCoefficients[l]}, {"bytes", levelBytes[l]}});
-        j["coefficient_levels"] = levels;
-        j["checkpoints"] = checkpointsJson(cps);
-        std::printf("%s\n", j.dump(2).c_str());
+        std::printf("%s\n", infoJson(file).dump(2).c_str());
         return 0;
     }
     std::printf("%s: .mrm format version %u%s\n", o.input.c_str(), format::kFormatVersion,
@@ -73,7 +42,8 @@ int runInfo(const InfoCommandOptions& o, const Context&) {
     std::printf("  levels:\n");
     for (int l = 0; l < h.levels; ++l)
         std::printf("    %2d  %10llu coefficients  %10llu bytes\n", l,
-                    (unsigned long long)levelCoefficients[l], (unsigned long long)levelBytes[l]);
+                    (unsigned long long)sizes.coefficients[std::size_t(l)],
+                    (unsigned long long)sizes.bytes[std::size_t(l)]);
     std::printf("  checkpoints:\n    %4s %5s %12s %10s %10s %12s %14s %9s\n", "k", "level", "coefficients",
                 "faces", "vertices", "bytes", "error bound", "% diag");
     for (std::size_t k = 0; k < cps.size(); ++k) {

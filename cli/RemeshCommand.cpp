@@ -1,12 +1,11 @@
 // mrmesh remesh IN OUT: Eck et al. §3-7, a subdivision-connectivity remesh within ε1.
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/DebugStages.h"
 #include "cli/EncoderInput.h"
 #include "cli/FeatureAngleOption.h"
 #include "cli/PeakMemory.h"
 #include "cli/Progress.h"
-#include "cli/SamplingOption.h"
-#include "cli/Tolerance.h"
 #include "codec/encode/remesh/Remesher.h"
 #include "convert/MeshIO.h"
 #include "convert/MeshWriters.h"
@@ -47,11 +46,12 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
                     o.output + ": cannot write this format (write .obj .ply .off .drc .glb .gltf)");
     Tolerance eps1 = parseTolerance(o.eps1, "--eps1");
     RemeshOptions options;
-    options.resampling.strategy = parseSampling(o.sampling);
+    options.resampling.strategy = samplingStrategy(parseSampling(o.sampling, "--sampling"));
     if (o.maxLevel < 0 || o.maxLevel > 12)
         throw Error(ErrorKind::Usage, "--max-level must be between 0 and 12");
     options.maxLevel = o.maxLevel;
-    options.refinement.featureAngle = parseFeatureAngle(o.featureAngle);
+    options.refinement.featureAngle =
+        featureAngleRadians(parseFeatureAngle(o.featureAngle, "--feature-angle"));
 
     Progress progress(ctx.quiet);
     EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);

@@ -5,13 +5,13 @@
 //   (a) input  (b) Voronoi-like tiles  (c) initial paths
 //   (d) straightened paths  (e) base mesh  (f) remesh M^J
 //   (g) (h) (i) levels of detail, coarse to fine, with their stored error bounds
+#include "api/OptionText.h"
 #include "cli/Command.h"
 #include "cli/DebugStages.h"
 #include "cli/EncoderInput.h"
 #include "cli/MrmInput.h"
 #include "cli/PictureOptions.h"
 #include "cli/Progress.h"
-#include "cli/Tolerance.h"
 #include "codec/decode/Decoder.h"
 #include "codec/encode/EncodeMesh.h"
 #include "format/MrmReader.h"

@@ -45,3 +45,15 @@ endforeach()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/mrmesh-decoder.pc.in ${CMAKE_BINARY_DIR}/pkgconfig/mrmesh-decoder.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/pkgconfig/mrmesh-decoder.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+# ---- The encoder: its C++ API and the static libraries behind it -------------------------------
+# mrmesh::encoder is libmrmesh_encoder.a; the implementation libraries come along because
+# static libraries carry no dependencies of their own (mrmesh::encoder_core, mrmesh::mesh_core:
+# no headers installed, not for direct use).
+set_target_properties(mrmesh_encode PROPERTIES EXPORT_NAME encoder_core)
+set_target_properties(mrmesh_mesh PROPERTIES EXPORT_NAME mesh_core)
+install(TARGETS mrmesh_encoder mrmesh_encode mrmesh_mesh EXPORT mrmeshEncoderTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/api/include/mrmesh/encoder.h ${PROJECT_SOURCE_DIR}/api/include/mrmesh/mrmesh_encoder.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrmesh)
+install(EXPORT mrmeshEncoderTargets NAMESPACE mrmesh:: DESTINATION ${MRMESH_CMAKE_INSTALL_DIR})

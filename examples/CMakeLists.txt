@@ -8,3 +8,7 @@ find_package(mrmesh 0.1 CONFIG REQUIRED)
 
 add_executable(decode decode.c) # C, the decoder alone
 target_link_libraries(decode PRIVATE mrmesh::decoder m)
+
+add_executable(encode encode.cpp) # C++, the encoder API, then the decoder
+set_target_properties(encode PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(encode PRIVATE mrmesh::encoder mrmesh::decoder)

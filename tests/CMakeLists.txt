@@ -40,5 +40,20 @@ set_tests_properties(c_api_smoke PROPERTIES FIXTURES_REQUIRED c_api_sample PASS_
 # stb_image (reading back the renderer's PNGs): third-party code, its warnings are not ours.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/support/PngImage.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
+# The encoder API as a consumer sees it: public headers and mrmesh::encoder only.
+add_executable(mrmesh_api_tests main.cpp api/test_encoder_api.cpp)
+target_link_libraries(mrmesh_api_tests PRIVATE mrmesh::encoder doctest::doctest)
+target_compile_definitions(mrmesh_api_tests PRIVATE MRMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRMESH_CLI_PATH="$<TARGET_FILE:mrmesh>" MRMESH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(mrmesh_api_tests mrmesh)
+doctest_discover_tests(mrmesh_api_tests ADD_LABELS 1 PROPERTIES TIMEOUT 300)
+
+# The C form of the encoder API, from a C program (with the decoder to check what it wrote).
+add_executable(mrmesh_c_encoder_smoke c_api/encoder_smoke.c)
+set_target_properties(mrmesh_c_encoder_smoke PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(mrmesh_c_encoder_smoke PRIVATE mrmesh::encoder mrmesh::decoder m)
+add_test(NAME c_api_encoder_smoke COMMAND mrmesh_c_encoder_smoke)
+set_tests_properties(c_api_encoder_smoke PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
+
 # The installed tree with examples/ (label "install").
 add_subdirectory(install)

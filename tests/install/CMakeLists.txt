@@ -66,6 +66,10 @@ foreach(how cmake c_only pkg_config)
   set_tests_properties(install_version_header_${how} PROPERTIES FIXTURES_REQUIRED "${fixture}")
 endforeach()
 
+add_test(NAME install_example_encode COMMAND ${work}/examples/encode ${work}/sphere.mrm)
+set_tests_properties(install_example_encode PROPERTIES FIXTURES_REQUIRED mrmesh_examples_cmake
+                     PASS_REGULAR_EXPRESSION "\nok\n")
+
 get_property(install_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS install_tests)
   get_test_property(${t} LABELS labels)

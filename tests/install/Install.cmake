@@ -4,8 +4,8 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREF
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "cmake --install failed: ${result}")
 endif()
-foreach(f bin/mrmesh include/mrmesh/mrmesh_decoder.h include/mrmesh/version.h
-          ${LIBDIR}/libmrmesh_decoder.a ${LIBDIR}/cmake/mrmesh/mrmeshConfig.cmake
+foreach(f bin/mrmesh include/mrmesh/mrmesh_decoder.h include/mrmesh/version.h include/mrmesh/encoder.h include/mrmesh/mrmesh_encoder.h
+          ${LIBDIR}/libmrmesh_decoder.a ${LIBDIR}/libmrmesh_encoder.a ${LIBDIR}/cmake/mrmesh/mrmeshConfig.cmake
           ${LIBDIR}/cmake/mrmesh/mrmeshConfigVersion.cmake ${LIBDIR}/pkgconfig/mrmesh-decoder.pc)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")

@@ -1,21 +1,24 @@
-// The .mrm side of the CLI: reading files, describing their status and checkpoints.
-#include "cli/MrmInput.h"
+#include "frontend/MrmInput.h"
 
-#include "cli/Tolerance.h"
+#include "api/OptionText.h"
 #include "convert/MeshIO.h"
 #include "format/MrmReader.h"
 #include "mesh/Error.h"
 
+#include <algorithm>
 #include <cmath>
 
-namespace mrmesh::cli {
+namespace mrmesh {
 
 format::MrmFile readMrmFile(const std::string& path, std::uint64_t byteLimit) {
-    std::vector<std::uint8_t> bytes = readFileBytes(path);
-    if (bytes.size() > byteLimit) bytes.resize(std::size_t(byteLimit));
+    const std::vector<std::uint8_t> bytes = readFileBytes(path);
+    return parseMrmBytes(bytes.data(), std::size_t(std::min<std::uint64_t>(bytes.size(), byteLimit)), path);
+}
+
+format::MrmFile parseMrmBytes(const std::uint8_t* data, std::size_t size, const std::string& name) {
     format::MrmFile file;
-    format::Status s = format::readMrm(bytes.data(), bytes.size(), file);
-    if (!s.ok()) throwParseError(path, describeStatus(s));
+    format::Status s = format::readMrm(data, size, file);
+    if (!s.ok()) throwParseError(name, describeStatus(s));
     return file;
 }
 
@@ -53,39 +56,14 @@ std::string describeStatus(const format::Status& s) {
     return std::string(what) + ": " + s.message;
 }
 
-nlohmann::json checkpointsJson(const format::Vector<format::Checkpoint>& checkpoints) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const format::Checkpoint& c : checkpoints)
-        list.push_back({{"coefficients", c.coefficients},
-                        {"faces", c.faces},
-                        {"vertices", c.vertices},
-                        {"bytes", c.endOffset},
-                        {"level", c.level == format::kNoLevel ? -1 : int(c.level)},
-                        {"error_bound", c.errorBound}});
-    return list;
-}
-
-std::array<CLI::Option*, 3> addLodOptions(CLI::App& cmd, LodChoice& choice) {
-    CLI::Option* level =
-        cmd.add_option("--level", choice.level, "Uniform subdivision level j (0 = base complex)");
-    CLI::Option* tolerance =
-        cmd.add_option("--tolerance", choice.tolerance,
-                       "Smallest prefix whose bound meets this: absolute, or % of the diagonal");
-    CLI::Option* faces =
-        cmd.add_option("--faces", choice.faces, "Largest checkpoint with at most this many faces");
-    level->excludes(tolerance, faces);
-    tolerance->excludes(faces);
-    return {level, tolerance, faces};
-}
-
-decode::LodRequest lodRequest(const LodChoice& choice, double diagonal) {
+decode::LodRequest lodRequest(const LodChoice& choice, double diagonal, const std::string& toleranceName) {
     decode::LodRequest request;
     if (choice.level) {
         request.mode = decode::LodMode::Level;
         request.level = *choice.level;
     } else if (choice.tolerance) {
         request.mode = decode::LodMode::Tolerance;
-        request.tolerance = parseTolerance(*choice.tolerance, "--tolerance").absolute(diagonal);
+        request.tolerance = parseTolerance(*choice.tolerance, toleranceName).absolute(diagonal);
     } else if (choice.faces) {
         request.mode = decode::LodMode::Faces;
         request.faces = *choice.faces;
@@ -120,4 +98,4 @@ double diagonalOf(const format::Header& h) {
     return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-} // namespace mrmesh::cli
+} // namespace mrmesh
