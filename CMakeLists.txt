@@ -54,6 +54,7 @@ add_subdirectory(render)
 add_subdirectory(frontend) # shared by cli/ and python/
 
 add_subdirectory(cli)
+add_subdirectory(python) # the mrmesh Python module, when pybind11 and numpy are there
 add_subdirectory(bench)
 add_subdirectory(fuzz) # after the libraries it instruments
 

@@ -22,7 +22,12 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMESH_SANITIZE=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|js"  # "slow": statistics-heavy tests; "js": node's clients, not our code; Release only
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|js|python|install"
+# Release only: "slow" (statistics-heavy tests), "js" (node's clients, not our code), "python"
+# (an instrumented extension would need libasan preloaded into the uninstrumented python3, so
+# the ASan build makes none and those tests only report a skip) and "install" (an outside
+# project linking the instrumented static libraries would need the sanitizer runtimes; the
+# ASan build defines no such tests). The encoder API's own tests (mrmesh_api_tests) do run here.
 
 # Each libFuzzer target briefly (fuzz/, docs/fuzzing.md): the clang build plus 9 × 10 s took
 # about 3.5 minutes on 2 cores. The seeds and past crashes were already replayed by both

@@ -14,6 +14,7 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev fonts-dejavu-core
   libcli11-dev
   doctest-dev
+  python3-dev python3-numpy python3-pybind11 python3-pytest
   clang libclang-rt-14-dev
   chromium
   emscripten

@@ -55,5 +55,6 @@ target_link_libraries(mrmesh_c_encoder_smoke PRIVATE mrmesh::encoder mrmesh::dec
 add_test(NAME c_api_encoder_smoke COMMAND mrmesh_c_encoder_smoke)
 set_tests_properties(c_api_encoder_smoke PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
 
-# The installed tree with examples/ (label "install").
+# The Python module (pytest, label "python") and the installed tree with examples/ (label "install").
+add_subdirectory(python)
 add_subdirectory(install)

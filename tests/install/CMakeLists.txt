@@ -70,6 +70,22 @@ add_test(NAME install_example_encode COMMAND ${work}/examples/encode ${work}/sph
 set_tests_properties(install_example_encode PROPERTIES FIXTURES_REQUIRED mrmesh_examples_cmake
                      PASS_REGULAR_EXPRESSION "\nok\n")
 
+# The Python example, from the installed tree and from the build tree.
+if(TARGET mrmesh_python)
+  add_test(NAME install_example_python
+           COMMAND ${MRMESH_PYTHON_EXECUTABLE_FOUND} ${PROJECT_SOURCE_DIR}/examples/encode_decode.py
+                   ${PROJECT_SOURCE_DIR}/data/cat_head.obj)
+  set_tests_properties(install_example_python PROPERTIES FIXTURES_REQUIRED mrmesh_installed
+    ENVIRONMENT "PYTHONPATH=${prefix}/${MRMESH_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1"
+    PASS_REGULAR_EXPRESSION "mrmesh [0-9.]+ from ${prefix}/.*\nok\n" LABELS "install;python")
+  add_test(NAME python_example_build_tree
+           COMMAND ${MRMESH_PYTHON_EXECUTABLE_FOUND} ${PROJECT_SOURCE_DIR}/examples/encode_decode.py
+                   ${PROJECT_SOURCE_DIR}/data/cat_head.obj)
+  set_tests_properties(python_example_build_tree PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${MRMESH_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1"
+    PASS_REGULAR_EXPRESSION "mrmesh [0-9.]+ from ${MRMESH_PYTHON_DIR}/.*\nok\n" LABELS python)
+endif()
+
 get_property(install_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS install_tests)
   get_test_property(${t} LABELS labels)
