@@ -5,19 +5,12 @@
  * every allocated byte was freed. Prints "ok" and exits 0, or names the first failure. */
 #include "mrmesh_decoder.h"
 
+#include "expect.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int failures = 0;
-#define EXPECT(cond)                                                                                         \
-    do {                                                                                                     \
-        if (!(cond)) {                                                                                       \
-            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);                              \
-            ++failures;                                                                                      \
-        }                                                                                                    \
-    } while (0)
 
 typedef struct Counter {
     size_t live, peak, calls;

@@ -6,18 +6,11 @@
 #include "mrmesh_decoder.h"
 #include <mrmesh/mrmesh_encoder.h>
 
+#include "expect.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-static int failures = 0;
-#define EXPECT(cond)                                                                                         \
-    do {                                                                                                     \
-        if (!(cond)) {                                                                                       \
-            fprintf(stderr, "%s:%d: expected %s\n", __FILE__, __LINE__, #cond);                              \
-            ++failures;                                                                                      \
-        }                                                                                                    \
-    } while (0)
 
 enum { kMaxVertices = 200, kMaxTriangles = 200 };
 static double positions[3 * kMaxVertices];
