@@ -36,7 +36,7 @@ TriangleMesh sliverSheet(int n) {
         for (int i = 0; i < n; ++i) {
             const VertexId a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
             // e lies 1e-7 of a cell off the 3D segment a-c, towards b, at a fraction t along it.
-            const double t = 0.3 + 0.4 * double((i * 7 + j * 13) % 17) / 16;
+            const double t = 0.3 + 0.4 * double((i * 37 + j * 101) % 97) / 96;
             const Vec3 pa = m.positions[a], pc = m.positions[c], pb = m.positions[b];
             const Vec3 onDiagonal = pa + (pc - pa) * t;
             const Vec3 towardsB = pb - onDiagonal;
@@ -96,15 +96,18 @@ TEST_CASE("harmonicMapOfASliverPatchIsAnEmbeddingWithExactOrientation") {
 }
 
 TEST_CASE("remeshOfASliverSheetMeetsEps1WithAnIndependentlyCheckedBound") {
+    // 60 × 60 cells: among its tiles one has a path ending at a sliver's apex that the trace
+    // reaches only up to the sliver's long edge (path insertion then adds the missing crossings).
     CleanReport report;
-    const TriangleMesh m = cleanMesh(sliverSheet(24), {}, report);
+    const TriangleMesh m = cleanMesh(sliverSheet(60), {}, report);
     const double diagonal = surfaceBoundingBox(m).diagonal();
     RemeshOptions o;
     o.epsilon1 = 0.005 * diagonal;
     const RemeshResult r = remeshMesh(m, o);
     MESSAGE("slivers at 0.5%: " << r.base.stats.baseFaces << " base faces, J = " << r.remesh.level() << ", "
                                 << r.base.stats.weightFallbacks << " weight fallbacks of "
-                                << r.base.stats.harmonicMaps << " harmonic maps; " << r.base.stats.fallbackReason);
+                                << r.base.stats.harmonicMaps << " harmonic maps; "
+                                << r.base.stats.fallbackReason);
     CHECK_FALSE(r.base.stats.usedTrivial);
     CHECK(r.remesh.level() >= 2);
     CHECK(r.error.maxError <= o.epsilon1);

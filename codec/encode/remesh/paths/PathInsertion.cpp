@@ -106,6 +106,78 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
         return &endpoints.emplace(std::pair{p.x, p.y}, e).first->second;
     };
 
+    // An end snapped to a vertex v that is a sliver's apex within the tracer's tolerance of the
+    // sliver's long edge: the trace may end on an edge or in a face that v is not in, without
+    // the last crossings. They are the edges of the shortest walk (a few faces) from the last
+    // point's faces to a face of v, each crossed where the segment from the last point to v
+    // meets it (the foot of v's perpendicular when rounding puts that outside the edge).
+    auto previousUv = [&](const RawPoint& p) {
+        switch (p.kind) {
+        case RawPoint::Kind::Vertex:
+            return uv[p.v];
+        case RawPoint::Kind::Edge:
+            return uv[p.a] * (1 - p.t) + uv[p.b] * p.t;
+        default: {
+            const Triangle& t = tris[p.f];
+            return uv[t[0]] * p.bary[0] + uv[t[1]] * p.bary[1] + uv[t[2]] * p.bary[2];
+        }
+        }
+    };
+    auto crossingsBeforeEndVertex = [&](const RawPoint& previous, VertexId v) {
+        std::vector<RawPoint> out;
+        std::vector<FaceId> start;
+        switch (previous.kind) {
+        case RawPoint::Kind::Vertex:
+            start = vertexFaces[previous.v];
+            break;
+        case RawPoint::Kind::Edge:
+            for (FaceId f : edgeFaces.at(edgeKey(previous.a, previous.b)))
+                if (f != kInvalidId) start.push_back(f);
+            break;
+        default:
+            start = {previous.f};
+        }
+        auto hasV = [&](FaceId f) { return std::find(tris[f].begin(), tris[f].end(), v) != tris[f].end(); };
+        for (FaceId f : start)
+            if (hasV(f)) return out;
+        constexpr int kMaxWalk = 4;
+        std::unordered_map<FaceId, std::pair<FaceId, std::uint64_t>> cameFrom; // face -> previous face, edge
+        std::vector<FaceId> frontier = start;
+        for (FaceId f : start) cameFrom[f] = {kInvalidId, 0};
+        FaceId reached = kInvalidId;
+        for (int depth = 0; depth < kMaxWalk && reached == kInvalidId && !frontier.empty(); ++depth) {
+            std::vector<FaceId> next;
+            for (FaceId f : frontier)
+                for (int k = 0; k < 3 && reached == kInvalidId; ++k) {
+                    const std::uint64_t key = edgeKey(tris[f][k], tris[f][(k + 1) % 3]);
+                    const std::array<FaceId, 2>& ef = edgeFaces.at(key);
+                    const FaceId g = ef[0] == f ? ef[1] : ef[0];
+                    if (g == kInvalidId || cameFrom.count(g)) continue;
+                    cameFrom[g] = {f, key};
+                    if (hasV(g)) reached = g;
+                    next.push_back(g);
+                }
+            frontier = std::move(next);
+        }
+        if (reached == kInvalidId) return out;
+        const Vec2 from = previousUv(previous), d = uv[v] - from;
+        for (FaceId f = reached; cameFrom.at(f).first != kInvalidId; f = cameFrom.at(f).first) {
+            const std::uint64_t key = cameFrom.at(f).second;
+            const VertexId a = VertexId(key >> 32), b = VertexId(key & 0xffffffffu);
+            const Vec2 ab = uv[b] - uv[a];
+            const double den = cross(ab, d);
+            double lambda = den != 0 ? cross(from - uv[a], d) / den : 0.5;
+            if (!(lambda > 0 && lambda < 1)) lambda = dot(uv[v] - uv[a], ab) / squaredNorm(ab);
+            RawPoint e;
+            e.kind = RawPoint::Kind::Edge;
+            e.a = a, e.b = b; // edgeKey orders them
+            e.t = std::clamp(lambda, 1e-9, 1 - 1e-9);
+            out.push_back(e);
+        }
+        std::reverse(out.begin(), out.end());
+        return out;
+    };
+
     // 1. Trace every line into raw points.
     std::vector<std::vector<RawPoint>> raw(lines.size());
     for (std::size_t l = 0; l < lines.size(); ++l) {
@@ -138,6 +210,9 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             }
             if (!pts.back().sameAs(p)) pts.push_back(p);
         }
+        if (to->point.kind == RawPoint::Kind::Vertex)
+            for (const RawPoint& gap : crossingsBeforeEndVertex(pts.back(), to->point.v))
+                if (!pts.back().sameAs(gap)) pts.push_back(gap);
         if (!pts.back().sameAs(to->point)) pts.push_back(to->point);
     }
 
