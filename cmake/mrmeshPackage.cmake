@@ -15,7 +15,9 @@ set(MRMESH_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrmesh)
 # MRMESH_CXX_RUNTIME to c++ for a libc++ build).
 set(MRMESH_CXX_RUNTIME stdc++ CACHE STRING "C++ runtime library that C consumers of the static libraries link")
 set(MRMESH_CXX_RUNTIME_FLAGS "-l${MRMESH_CXX_RUNTIME}")
-set(MRMESH_CXX_RUNTIME_LIBS "\$<\$<NOT:\$<LINK_LANGUAGE:CXX>>:${MRMESH_CXX_RUNTIME}>")
+# libm too: the C++ runtime needs it, and a program linked by the C compiler does not get it
+# through libstdc++ as one linked by the C++ compiler does.
+set(MRMESH_CXX_RUNTIME_LIBS "\$<\$<NOT:\$<LINK_LANGUAGE:CXX>>:${MRMESH_CXX_RUNTIME}>;\$<\$<NOT:\$<LINK_LANGUAGE:CXX>>:m>")
 
 # ---- The CLI and the decoder core -----------------------------------------------------------
 install(TARGETS mrmesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,7 +7,7 @@ project(mrmesh_examples LANGUAGES C CXX)
 find_package(mrmesh 0.1 CONFIG REQUIRED)
 
 add_executable(decode decode.c) # C, the decoder alone
-target_link_libraries(decode PRIVATE mrmesh::decoder m)
+target_link_libraries(decode PRIVATE mrmesh::decoder)
 
 add_executable(encode encode.cpp) # C++, the encoder API, then the decoder
 set_target_properties(encode PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON)
