@@ -6,7 +6,6 @@
 #include "codec/encode/remesh/refinement/BaseRefinement.h"
 #include "codec/encode/remesh/refinement/FeatureCorners.h"
 #include "measure/DistanceToSurface.h"
-#include "measure/SurfaceDistance.h"
 #include "mesh/Topology.h"
 #include "support/BaseComplexChecks.h"
 #include "support/ReadForTests.h"
@@ -163,10 +162,7 @@ TEST_CASE("remesherRefinesTheBaseComplexWhereTheErrorIsWhenNoLevelMeetsEps1") {
     CHECK(r.base.parametrization.base.faces.size() <= m.faceCount());
     CHECK_NOTHROW(validateParametrization(r.base.parametrization));
     // The independent measurement never exceeds the exact bound.
-    SurfaceDistanceOptions so;
-    so.samplesPerSurface = 200'000;
-    const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
-    CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+    test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
 }
 
 TEST_CASE("sharpCornersAreACubesEightCornersAndASquaresFourAndNoneOnASphere") {
@@ -300,8 +296,5 @@ TEST_CASE("remesherConvergesNearAFanOfNeedles" * doctest::test_suite("slow")) {
     CHECK(r.remesh.level() >= 2);
     CHECK(r.error.maxError <= o.epsilon1);
     CHECK(r.remesh.mesh.faceCount() <= 100 * m.faceCount());
-    SurfaceDistanceOptions so;
-    so.samplesPerSurface = 200'000;
-    const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
-    CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+    test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
 }

@@ -7,8 +7,8 @@
 #include "codec/encode/remesh/maps/HarmonicMap.h"
 #include "codec/encode/remesh/maps/PolygonBoundary.h"
 #include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
-#include "measure/SurfaceDistance.h"
 #include "mesh/Clean.h"
+#include "support/BaseComplexChecks.h"
 
 #include <doctest/doctest.h>
 
@@ -113,8 +113,5 @@ TEST_CASE("remeshOfASliverSheetMeetsEps1WithAnIndependentlyCheckedBound") {
     CHECK(r.error.maxError <= o.epsilon1);
     CHECK(r.base.stats.baseFaces * 4 <= m.faceCount());
     CHECK_NOTHROW(validateParametrization(r.base.parametrization));
-    SurfaceDistanceOptions so;
-    so.samplesPerSurface = 200'000;
-    const SurfaceDistance d = measureSurfaceDistance(m, r.remesh.mesh, so);
-    CHECK(d.hausdorff <= r.error.maxError * (1 + 1e-9) + 1e-12 * diagonal);
+    test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
 }

@@ -5,6 +5,7 @@
 #include "codec/encode/remesh/resampling/RemeshError.h"
 #include "convert/MeshIO.h"
 #include "measure/DistanceToSurface.h"
+#include "measure/SurfaceDistance.h"
 #include "mesh/Clean.h"
 #include "mesh/Topology.h"
 
@@ -145,6 +146,13 @@ void checkRemeshEndToEnd(const TriangleMesh& mesh, const BaseComplexBuild& build
     CHECK(choice.error.maxError >= sampled * (1 - 1e-9));
     MESSAGE("J = " << J << ", remesh faces " << mj.faceCount() << ", error bound "
                    << choice.error.maxError / diagonal << " of the diagonal, sampled " << sampled / diagonal);
+}
+
+void checkRemeshBoundIndependently(const TriangleMesh& mesh, const TriangleMesh& remesh, double bound) {
+    SurfaceDistanceOptions so;
+    so.samplesPerSurface = 200'000;
+    const SurfaceDistance d = measureSurfaceDistance(mesh, remesh, so);
+    CHECK(d.hausdorff <= bound * (1 + 1e-9) + 1e-12 * surfaceBoundingBox(mesh).diagonal());
 }
 
 } // namespace mrmesh::test

@@ -28,4 +28,8 @@ void checkParametrizationOnSurface(const TriangleMesh& mesh, const BaseComplexBu
 // remesh's vertices and edge midpoints to M.
 void checkRemeshEndToEnd(const TriangleMesh& mesh, const BaseComplexBuild& build);
 
+// The remesh's exact bound holds against an independent measurement: the sampled Hausdorff
+// distance (measure/, 200k samples per surface) between the input and M^J is at most it.
+void checkRemeshBoundIndependently(const TriangleMesh& mesh, const TriangleMesh& remesh, double bound);
+
 } // namespace mrmesh::test
