@@ -7,7 +7,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 using namespace mrmesh;
 
@@ -125,4 +127,65 @@ TEST_CASE("refinementStopsAtTheFaceBudget") {
     CHECK(r.mesh.faceCount() == 16);
     CHECK(r.levels == 2);
     CHECK(refinementLevelsForTiling(triangle) > 2);
+}
+
+TEST_CASE("selectiveMidpointSubdivisionSplitsOnlyTheChosenComponent") {
+    // twoComponents: a tetrahedron (faces 0-3) and a cube (faces 4-15).
+    const TriangleMesh m = test::twoComponents();
+    const HalfedgeMesh he(m);
+    std::vector<std::uint8_t> split(m.faceCount(), 0);
+    for (FaceId f = 0; f < m.faceCount(); ++f) split[f] = he.faceComponents()[f] == 0;
+    const std::size_t splitCount = std::size_t(std::count(split.begin(), split.end(), 1));
+    REQUIRE(splitCount > 0);
+    REQUIRE(splitCount < m.faceCount());
+    SubdividedMesh s = subdivideMidpoint(m, split);
+    CHECK(s.mesh.faceCount() == m.faceCount() + 3 * splitCount);
+    REQUIRE(s.originalFace.size() == s.mesh.faceCount());
+    std::vector<double> childArea(m.faceCount(), 0.0);
+    std::vector<int> children(m.faceCount(), 0);
+    for (FaceId f = 0; f < s.mesh.faceCount(); ++f) {
+        const FaceId parent = s.originalFace[f];
+        ++children[parent];
+        childArea[parent] += area(s.mesh, s.mesh.triangles[f]);
+        if (!split[parent]) CHECK(s.mesh.triangles[f] == m.triangles[parent]);
+    }
+    for (FaceId f = 0; f < m.faceCount(); ++f) {
+        CHECK(children[f] == (split[f] ? 4 : 1));
+        CHECK(std::abs(childArea[f] - area(m, m.triangles[f])) <=
+              1e-12 * std::max(1.0, area(m, m.triangles[f])));
+    }
+    // The kept component's vertices gain no midpoint; only the split one's edges do.
+    const MeshTopology before = analyzeTopology(m), after = analyzeTopology(s.mesh);
+    CHECK(after.eulerCharacteristic == before.eulerCharacteristic);
+    CHECK(after.components.size() == before.components.size());
+    CHECK(after.manifold());
+    CHECK_NOTHROW(HalfedgeMesh{s.mesh});
+}
+
+TEST_CASE("selectiveMidpointSubdivisionRejectsASplitThatWouldLeaveATJunction") {
+    const TriangleMesh m = test::icosphere(1);
+    std::vector<std::uint8_t> split(m.faceCount(), 0);
+    split[0] = 1;
+    CHECK_THROWS_AS(subdivideMidpoint(m, split), std::invalid_argument);
+    CHECK_THROWS_AS(subdivideMidpoint(m, std::vector<std::uint8_t>(m.faceCount() + 1, 1)),
+                    std::invalid_argument);
+}
+
+TEST_CASE("refinementForTilingRefinesOnlyTheComponentsThatAreTooCoarse") {
+    // A fine sphere beside a stray tetrahedron: before, the whole mesh went through the
+    // tetrahedron's levels, multiplying the sphere's faces by 4^levels.
+    const TriangleMesh sphere = test::icosphere(4);
+    const TriangleMesh m = test::merged(sphere, test::translated(test::tetrahedron(), {5, 0, 0}));
+    const std::vector<std::uint32_t> levels = refinementLevelsPerComponent(HalfedgeMesh(m));
+    REQUIRE(levels.size() == 2);
+    CHECK(levels[0] == 0);
+    CHECK(levels[1] > 0);
+    RefinedTiling r = tileWithRefinement(m);
+    REQUIRE_FALSE(r.useOriginalAsBase);
+    CHECK(r.levels == levels[1]);
+    std::size_t sphereFaces = 0;
+    for (FaceId f : r.originalFace) sphereFaces += f < sphere.faceCount();
+    CHECK(sphereFaces == sphere.faceCount());
+    CHECK(r.mesh.faceCount() ==
+          sphere.faceCount() + test::tetrahedron().faceCount() * (std::size_t(1) << (2 * levels[1])));
 }

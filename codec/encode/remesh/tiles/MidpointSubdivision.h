@@ -4,7 +4,7 @@
 // tiles: a tile is a set of faces, so a tetrahedron cannot hold the four tiles its base
 // complex needs, and a few faces per tile give the site selection no room to repair.
 //
-// When to refine (refinementLevelsForTiling): while some component has fewer than
+// When to refine (refinementLevelsPerComponent): while a component has fewer than
 // facesPerTile faces per tile it must at least have, where that minimum is the smallest
 // triangulation of the component's type: 4 vertices for a sphere, ceil((7 + sqrt(1 + 48 g)) / 2)
 // (Heawood) for genus g, plus 3 per boundary loop (only the 3 per loop for genus 0 with
@@ -14,8 +14,12 @@
 // tiles have a choice; a single triangle (a loop of 3) thus gets two levels, which is also the
 // least that gives it an interior vertex for the corner where its three tiles meet. Also
 // refine once more after a failed site selection (RefinedTiling.h).
+//
+// The rule is per component: components share no edge, so each one can be refined to its own
+// level with no T-junction, and a stray triangle beside a big scan costs the scan nothing.
 #pragma once
 
+#include "mesh/HalfedgeMesh.h"
 #include "mesh/TriangleMesh.h"
 
 #include <cstdint>
@@ -34,14 +38,20 @@ struct SubdividedMesh {
 // by their two vertex ids), so non-manifold input stays as non-manifold as it was.
 SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh);
 
+// Splits only the faces with splitFace[f] != 0, each into its 4 children (in place of it, so
+// face order is kept); the others are copied. A split face and a kept face must not share an
+// edge (that would leave a T-junction): select whole components. Throws std::invalid_argument
+// when they do, or when splitFace is not one flag per face.
+SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh, const std::vector<std::uint8_t>& splitFace);
+
 struct RefinementRule {
     std::uint32_t facesPerTile = 16;
     std::uint32_t minLoopEdges = 12; // four boundary edges for each of a loop's three tiles
     std::uint32_t maxLevels = 4;     // for coarse inputs; each level multiplies the face count by 4
     std::uint32_t retryLevels = 2;   // further levels tried after failed site selections
-    // The whole mesh is refined for its coarsest component, so one stray triangle in a big
-    // scan would multiply it by 4^levels: no level is taken past this many faces (the tiling
-    // then tries as it is, and fails over to K⁰ = M rather than exhausting memory).
+    // Retries refine every component, and many coarse components add up: no level is taken
+    // past this many faces (the tiling then tries as it is, and fails over to K⁰ = M rather
+    // than exhausting memory).
     std::uint64_t maxRefinedFaces = 4'000'000;
 };
 
@@ -51,7 +61,12 @@ std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundary
 // Edge counts of the boundary loops, ascending.
 std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh);
 
-// How many midpoint subdivisions the rule asks for (0 when the mesh is fine enough).
+// How many midpoint subdivisions the rule asks for, per component of he (numbered as
+// he.faceComponents()): 0 where the component is fine enough.
+std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he,
+                                                        const RefinementRule& rule = {});
+
+// The largest of them (mesh must be manifold and oriented).
 std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule = {});
 
 } // namespace mrmesh

@@ -11,15 +11,15 @@ namespace mrmesh {
 struct RefinedTiling {
     TriangleMesh mesh;                // the mesh that was tiled: the input or a midpoint refinement
     std::vector<FaceId> originalFace; // per face of mesh, the input face it lies in
-    std::uint32_t levels = 0;         // midpoint subdivisions applied
+    std::uint32_t levels = 0;         // midpoint subdivisions applied to the most refined component
     std::uint32_t attempts = 0;
     VoronoiTiling tiling;           // satisfied, or the last attempt's failure
     bool useOriginalAsBase = false; // no attempt succeeded: use the input itself as K^0
 };
 
-// Refines by refinementLevelsForTiling, then tiles; after a failure refines once more and
-// retries, up to rule.retryLevels times (coarse sliver meshes with many holes, such as
-// featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
+// Refines each component by refinementLevelsPerComponent, then tiles; after a failure refines
+// every component once more and retries, up to rule.retryLevels times (coarse sliver meshes with many holes,
+// such as featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
 RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
                                  const RefinementRule& rule = {});
 
