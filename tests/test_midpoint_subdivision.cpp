@@ -162,13 +162,72 @@ TEST_CASE("selectiveMidpointSubdivisionSplitsOnlyTheChosenComponent") {
     CHECK_NOTHROW(HalfedgeMesh{s.mesh});
 }
 
-TEST_CASE("selectiveMidpointSubdivisionRejectsASplitThatWouldLeaveATJunction") {
+TEST_CASE("localMidpointSubdivisionBisectsTheNeighboursSoThatNoTJunctionIsLeft") {
     const TriangleMesh m = test::icosphere(1);
     std::vector<std::uint8_t> split(m.faceCount(), 0);
     split[0] = 1;
-    CHECK_THROWS_AS(subdivideMidpoint(m, split), std::invalid_argument);
+    SubdividedMesh s = subdivideMidpoint(m, split);
+    // Face 0 in four, each of its three neighbours in two, the rest kept.
+    CHECK(s.facesSplit == 1);
+    CHECK(s.facesBisected == 3);
+    CHECK(s.mesh.faceCount() == m.faceCount() + 3 + 3);
+    CHECK(s.mesh.vertexCount() == m.vertexCount() + 3);
+    std::vector<double> childArea(m.faceCount(), 0.0);
+    for (FaceId f = 0; f < s.mesh.faceCount(); ++f)
+        childArea[s.originalFace[f]] += area(s.mesh, s.mesh.triangles[f]);
+    for (FaceId f = 0; f < m.faceCount(); ++f)
+        CHECK(std::abs(childArea[f] - area(m, m.triangles[f])) <= 1e-12 * area(m, m.triangles[f]));
+    // A T-junction would leave the split edges' halves unmatched: boundary where there was none.
+    const MeshTopology after = analyzeTopology(s.mesh);
+    CHECK(after.boundaryLoops == 0);
+    CHECK(after.manifold());
+    CHECK(after.eulerCharacteristic == 2);
+    CHECK_NOTHROW(HalfedgeMesh{s.mesh});
     CHECK_THROWS_AS(subdivideMidpoint(m, std::vector<std::uint8_t>(m.faceCount() + 1, 1)),
                     std::invalid_argument);
+}
+
+TEST_CASE("localMidpointSubdivisionSplitsAFaceWithTwoSplitEdgesWhole") {
+    // Splitting two faces that share a neighbour through two of its edges: the closure splits
+    // that neighbour 4-to-1 as well, then bisects the faces beyond.
+    const TriangleMesh m = test::grid(4, 4);
+    // Face 3 (the upper triangle of the second cell) shares an edge with face 0 (the lower
+    // triangle of the first) and one with face 2 (the lower triangle of the second).
+    std::vector<std::uint8_t> split(m.faceCount(), 0);
+    split[0] = split[2] = 1;
+    SubdividedMesh s = subdivideMidpoint(m, split);
+    CHECK(s.facesSplit >= 3);
+    std::vector<int> children(m.faceCount(), 0);
+    for (FaceId f : s.originalFace) ++children[f];
+    CHECK(children[3] == 4);
+    for (int c : children) CHECK((c == 1 || c == 2 || c == 4));
+    const MeshTopology before = analyzeTopology(m), after = analyzeTopology(s.mesh);
+    CHECK(after.boundaryLoops == before.boundaryLoops);
+    CHECK(after.eulerCharacteristic == before.eulerCharacteristic);
+    CHECK_NOTHROW(HalfedgeMesh{s.mesh});
+}
+
+TEST_CASE("tilingLengthensASmallHoleByLocalRefinementOnly") {
+    // A fine sheet with a hole of two triangles (a loop of 4 edges, short of the 12 its three
+    // boundary tiles need): only the faces at the hole are refined, not the sheet.
+    TriangleMesh m = test::grid(80, 80);
+    // Remove the two triangles of one cell in the middle.
+    const std::size_t cell = 2 * (40 * 80 + 40);
+    m.triangles.erase(m.triangles.begin() + std::ptrdiff_t(cell),
+                      m.triangles.begin() + std::ptrdiff_t(cell + 2));
+    REQUIRE(analyzeTopology(m).boundaryLoops == 2);
+    RefinedTiling r = tileWithRefinement(m);
+    REQUIRE_FALSE(r.useOriginalAsBase);
+    CHECK(r.loopsLengthened >= 1);
+    CHECK(r.mesh.faceCount() < m.faceCount() + 400); // a whole level would add 3 faces per face
+    for (const std::size_t n : boundaryLoopLengths(r.mesh)) CHECK(n >= RefinementRule{}.minLoopEdges);
+    // The refined sheet covers each input face exactly.
+    std::vector<double> childArea(m.faceCount(), 0.0);
+    for (FaceId f = 0; f < r.mesh.faceCount(); ++f)
+        childArea[r.originalFace[f]] += area(r.mesh, r.mesh.triangles[f]);
+    for (FaceId f = 0; f < m.faceCount(); ++f)
+        CHECK(std::abs(childArea[f] - area(m, m.triangles[f])) <= 1e-12 * area(m, m.triangles[f]));
+    CHECK(analyzeTopology(r.mesh).eulerCharacteristic == analyzeTopology(m).eulerCharacteristic);
 }
 
 TEST_CASE("refinementForTilingRefinesOnlyTheComponentsThatAreTooCoarse") {

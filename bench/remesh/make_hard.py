@@ -12,6 +12,14 @@
 - genus20.obj: a voxel slab with 4 x 5 through-holes, faces subdivided: a genus-20 solid.
 - multi_scan_1m.obj (with --big): ten noisy spheres of about 100k faces each, several with
   holes cut out: a million faces in ten components with boundary loops.
+- scan_fragments_850k.obj (with --big): a scan as scanners leave it, shaped like the issue's
+  871k-face case: one noisy 800k-face blob (a cube-sphere grid: valence 6 or less, as a scan's
+  triangulation) with 230 small holes, six 5k-face pieces with six
+  holes each, 140 small fragments of scan debris floating near the surface, and non-manifold
+  fins and duplicated faces that cleaning must repair (about 150 components and 400 boundary
+  loops after cleaning).
+- latlong_holes_800k.obj (with --big): the same blob as a latitude-longitude grid, whose
+  poles are hubs of 840 faces, with the same 230 holes.
 """
 import math, os, random, sys
 
@@ -141,6 +149,135 @@ def main():
                     a, b, c, d = ring[i][j], ring[i + 1][j], ring[i + 1][k], ring[i][k]
                     m.f += [(a, b, c), (a, c, d)]
         m.write(os.path.join(out, "multi_scan_1m.obj"))
+        scan_fragments(random.Random(7)).write(os.path.join(out, "scan_fragments_850k.obj"))
+        m = Mesh()
+        noisy_grid_sphere(m, random.Random(7), (0, 0, 0), 1.0, 480, 840, 230, 0.004)
+        m.write(os.path.join(out, "latlong_holes_800k.obj"))
+
+
+def noisy_cube_sphere(m, rnd, center, radius, n, holes, noise):
+    """A cube whose six faces are n x n grids, projected onto a sphere, with scanner noise and
+    bumps, and `holes` rectangular blocks of cells removed (apart from each other and from the
+    cube's edges, so each leaves one boundary loop). Returns the number of faces."""
+    phase = rnd.random() * 6.28
+    index = {}
+
+    def vertex(p):
+        k = tuple(round(c, 9) for c in p)  # the cube's edges are shared by two grids
+        if k not in index:
+            x, y, z = p
+            l = math.sqrt(x * x + y * y + z * z)
+            th, ph = math.acos(max(-1.0, min(1.0, z / l))), math.atan2(y, x)
+            r = radius * (1 + noise * (rnd.random() - 0.5) + 0.06 * math.sin(3 * th + phase) * math.cos(2 * ph)
+                          + 0.02 * math.sin(7 * th) * math.sin(5 * ph + phase))
+            index[k] = len(m.v)
+            m.v.append((center[0] + r * x / l, center[1] + r * y / l, center[2] + r * z / l))
+        return index[k]
+
+    per_side = [holes // 6 + (1 if s < holes % 6 else 0) for s in range(6)]
+    for side in range(6):
+        axis, sign = side // 2, 1 if side % 2 else -1
+        u, w = (axis + 1) % 3, (axis + 2) % 3
+        if sign < 0:
+            u, w = w, u  # keeps every side counter-clockwise from outside
+        removed, blocks = set(), []
+        while len(blocks) < per_side[side]:
+            h = rnd.randint(0, 2)
+            i, j = rnd.randint(2, n - 3 - h), rnd.randint(2, n - 3 - h)
+            if any(abs(i - bi) <= bh + h + 3 and abs(j - bj) <= bh + h + 3 for bi, bj, bh in blocks):
+                continue
+            blocks.append((i, j, h))
+            removed |= {(i + di, j + dj) for di in range(h + 1) for dj in range(h + 1)}
+
+        def at(i, j):
+            p = [0.0, 0.0, 0.0]
+            p[axis], p[u], p[w] = float(sign), -1 + 2 * i / n, -1 + 2 * j / n
+            return vertex(tuple(p))
+
+        for i in range(n):
+            for j in range(n):
+                if (i, j) in removed:
+                    continue
+                a, b, c, d = at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)
+                m.f += [(a, b, c), (a, c, d)]
+
+
+def noisy_grid_sphere(m, rnd, center, radius, lat, lon, holes, noise):
+    """A latitude-longitude sphere with scanner noise and bumps, with `holes` rectangular
+    blocks of grid cells removed (blocks kept apart, so each leaves one boundary loop).
+    Returns the vertex ids of its grid, row by row."""
+    phase = rnd.random() * 6.28
+    rows = []
+    for i in range(1, lat):
+        th = math.pi * i / lat
+        row = []
+        for j in range(lon):
+            ph = 2 * math.pi * j / lon
+            r = radius * (1 + noise * (rnd.random() - 0.5) + 0.06 * math.sin(3 * th + phase) * math.cos(2 * ph)
+                          + 0.02 * math.sin(7 * th) * math.sin(5 * ph + phase))
+            row.append(len(m.v))
+            m.v.append((center[0] + r * math.sin(th) * math.cos(ph), center[1] + r * math.sin(th) * math.sin(ph),
+                        center[2] + r * math.cos(th)))
+        rows.append(row)
+    top, bottom = len(m.v), len(m.v) + 1
+    m.v += [(center[0], center[1], center[2] + radius), (center[0], center[1], center[2] - radius)]
+    removed, blocks = set(), []
+    while len(blocks) < holes:
+        h = rnd.randint(0, 2)
+        i, j = rnd.randint(3, lat - 6 - h), rnd.randint(0, lon - 1)
+        # Three clear cells between blocks: their loops share no vertex.
+        if any(abs(i - bi) <= bh + h + 3 and min(abs(j - bj), lon - abs(j - bj)) <= bh + h + 3 for bi, bj, bh in blocks):
+            continue
+        blocks.append((i, j, h))
+        for di in range(h + 1):
+            for dj in range(h + 1):
+                removed.add((i + di, (j + dj) % lon))
+    for j in range(lon):
+        k = (j + 1) % lon
+        m.f.append((top, rows[0][j], rows[0][k]))
+        m.f.append((bottom, rows[-1][k], rows[-1][j]))
+        for i in range(lat - 2):
+            if (i, j) in removed:
+                continue
+            a, b, c, d = rows[i][j], rows[i + 1][j], rows[i + 1][k], rows[i][k]
+            m.f += [(a, b, c), (a, c, d)]
+    return rows
+
+
+def scan_fragments(rnd):
+    m = Mesh()
+    noisy_cube_sphere(m, rnd, (0, 0, 0), 1.0, 258, 230, 0.004)
+    body_faces = len(m.f)
+    for s in range(6):
+        a = 2 * math.pi * s / 6
+        noisy_grid_sphere(m, rnd, (1.6 * math.cos(a), 1.6 * math.sin(a), 0.3), 0.22, 40, 70, 6, 0.01)
+    # Debris: small noisy curved patches of 1 x 1 to 10 x 10 cells just off the surface.
+    for _ in range(140):
+        n = rnd.randint(1, 10)
+        th0, ph0 = rnd.uniform(0.3, 2.8), rnd.uniform(0, 2 * math.pi)
+        r0 = 1.1 + 0.1 * rnd.random()
+        step = 0.004
+        ids = {}
+        for i in range(n + 1):
+            for j in range(n + 1):
+                th, ph = th0 + step * i, ph0 + step * j
+                r = r0 * (1 + 0.002 * (rnd.random() - 0.5))
+                ids[i, j] = len(m.v)
+                m.v.append((r * math.sin(th) * math.cos(ph), r * math.sin(th) * math.sin(ph), r * math.cos(th)))
+        for i in range(n):
+            for j in range(n):
+                a, b, c, d = ids[i, j], ids[i + 1, j], ids[i + 1, j + 1], ids[i, j + 1]
+                m.f += [(a, b, c), (a, c, d)]
+    # Defects of a scan as distributed: fins on body edges (an edge of three faces) and
+    # duplicated faces.
+    for _ in range(4):
+        a, b, _c = m.f[rnd.randrange(body_faces)]
+        pa, pb = m.v[a], m.v[b]
+        m.v.append(tuple(0.5 * (pa[k] + pb[k]) * 1.01 for k in range(3)))
+        m.f.append((a, b, len(m.v) - 1))
+    for _ in range(10):
+        m.f.append(m.f[rnd.randrange(len(m.f))])
+    return m
 
 
 if __name__ == "__main__":

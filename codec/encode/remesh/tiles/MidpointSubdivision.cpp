@@ -18,60 +18,83 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh, const std::vector<std
     if (splitFace.size() != nf) throw std::invalid_argument("subdivideMidpoint: one split flag per face");
     SubdividedMesh out;
     out.mesh.positions = mesh.positions;
-    // Undirected edges sorted by their vertex pair, then numbered in order of first use, so the
-    // new vertex ids depend on the face order only.
-    std::vector<std::pair<std::pair<VertexId, VertexId>, std::uint32_t>> edges;
-    edges.reserve(3 * nf);
+    // Undirected edges sorted by their vertex pair; the uses (3f + k) of one edge are adjacent.
+    std::vector<std::pair<std::pair<VertexId, VertexId>, std::uint32_t>> uses;
+    uses.reserve(3 * nf);
     for (std::size_t f = 0; f < nf; ++f)
         for (int k = 0; k < 3; ++k) {
             VertexId a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
-            edges.push_back({std::minmax(a, b), std::uint32_t(3 * f + k)});
+            uses.push_back({std::minmax(a, b), std::uint32_t(3 * f + k)});
         }
-    std::sort(edges.begin(), edges.end());
-    constexpr std::uint32_t kNoUse = ~std::uint32_t(0);
-    std::vector<std::uint32_t> firstUseOf(3 * nf, kNoUse);
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        std::uint32_t firstUse = edges[i].second;
-        bool split = false, kept = false;
-        for (; j < edges.size() && edges[j].first == edges[i].first; ++j) {
-            firstUse = std::min(firstUse, edges[j].second);
-            (splitFace[edges[j].second / 3] ? split : kept) = true;
-        }
-        if (split && kept)
-            throw std::invalid_argument("subdivideMidpoint: a split face shares edge " +
-                                        std::to_string(edges[i].first.first) + "-" +
-                                        std::to_string(edges[i].first.second) + " with a kept face");
-        if (split)
-            for (std::size_t k = i; k < j; ++k) firstUseOf[edges[k].second] = firstUse;
-        i = j;
+    std::sort(uses.begin(), uses.end());
+    std::vector<std::uint32_t> edgeOfUse(3 * nf), firstOfEdge; // firstOfEdge: index into uses
+    for (std::size_t i = 0; i < uses.size(); ++i) {
+        if (i == 0 || uses[i].first != uses[i - 1].first) firstOfEdge.push_back(std::uint32_t(i));
+        edgeOfUse[uses[i].second] = std::uint32_t(firstOfEdge.size() - 1);
     }
-    std::vector<VertexId> midpointOfFirstUse(3 * nf, kInvalidId);
+    firstOfEdge.push_back(std::uint32_t(uses.size()));
+    // Closure: a face with two or three split edges is split 4-to-1 as well, until none is
+    // left; the faces with one split edge are then bisected, so no T-junction remains.
+    std::vector<std::uint8_t> red(splitFace), edgeSplit(firstOfEdge.size() - 1, 0);
+    std::vector<FaceId> work;
+    auto splitEdgesOf = [&](FaceId f) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t e = edgeOfUse[3 * f + k];
+            if (edgeSplit[e]) continue;
+            edgeSplit[e] = 1;
+            for (std::uint32_t i = firstOfEdge[e]; i < firstOfEdge[e + 1]; ++i)
+                work.push_back(uses[i].second / 3);
+        }
+    };
+    for (FaceId f = 0; f < nf; ++f)
+        if (red[f]) splitEdgesOf(f);
+    while (!work.empty()) {
+        const FaceId f = work.back();
+        work.pop_back();
+        if (red[f]) continue;
+        int split = 0;
+        for (int k = 0; k < 3; ++k) split += edgeSplit[edgeOfUse[3 * f + k]];
+        if (split >= 2) {
+            red[f] = 1;
+            splitEdgesOf(f);
+        }
+    }
+    // Midpoints numbered in order of first use by the faces, so ids depend on face order only.
+    std::vector<VertexId> midpointOfEdge(edgeSplit.size(), kInvalidId);
     for (std::uint32_t use = 0; use < 3 * nf; ++use) {
-        const std::uint32_t first = firstUseOf[use];
-        if (first == kNoUse || midpointOfFirstUse[first] != kInvalidId) continue;
-        midpointOfFirstUse[first] = VertexId(out.mesh.positions.size());
+        const std::uint32_t e = edgeOfUse[use];
+        if (!edgeSplit[e] || midpointOfEdge[e] != kInvalidId) continue;
+        midpointOfEdge[e] = VertexId(out.mesh.positions.size());
         const Triangle& t = mesh.triangles[use / 3];
         const Vec3& a = mesh.positions[t[use % 3]];
         const Vec3& b = mesh.positions[t[(use % 3 + 1) % 3]];
         out.mesh.positions.push_back((a + b) * 0.5);
     }
-    out.mesh.triangles.reserve(4 * nf);
-    out.originalFace.reserve(4 * nf);
+    out.mesh.triangles.reserve(nf + 3 * std::size_t(std::count(red.begin(), red.end(), 1)));
     for (std::size_t f = 0; f < nf; ++f) {
         const Triangle& t = mesh.triangles[f];
-        if (!splitFace[f]) {
+        const VertexId m[3] = {midpointOfEdge[edgeOfUse[3 * f]], midpointOfEdge[edgeOfUse[3 * f + 1]],
+                               midpointOfEdge[edgeOfUse[3 * f + 2]]};
+        const std::size_t before = out.mesh.triangles.size();
+        if (red[f]) {
+            ++out.facesSplit;
+            out.mesh.triangles.push_back({t[0], m[0], m[2]});
+            out.mesh.triangles.push_back({t[1], m[1], m[0]});
+            out.mesh.triangles.push_back({t[2], m[2], m[1]});
+            out.mesh.triangles.push_back({m[0], m[1], m[2]});
+        } else if (int k = m[0] != kInvalidId   ? 0
+                           : m[1] != kInvalidId ? 1
+                           : m[2] != kInvalidId ? 2
+                                                : -1;
+                   k >= 0) {
+            // Edge k runs from corner k to corner k + 1: both halves see the opposite corner.
+            ++out.facesBisected;
+            out.mesh.triangles.push_back({t[k], m[k], t[(k + 2) % 3]});
+            out.mesh.triangles.push_back({m[k], t[(k + 1) % 3], t[(k + 2) % 3]});
+        } else {
             out.mesh.triangles.push_back(t);
-            out.originalFace.push_back(FaceId(f));
-            continue;
         }
-        VertexId m01 = midpointOfFirstUse[firstUseOf[3 * f]], m12 = midpointOfFirstUse[firstUseOf[3 * f + 1]],
-                 m20 = midpointOfFirstUse[firstUseOf[3 * f + 2]];
-        out.mesh.triangles.push_back({t[0], m01, m20});
-        out.mesh.triangles.push_back({t[1], m12, m01});
-        out.mesh.triangles.push_back({t[2], m20, m12});
-        out.mesh.triangles.push_back({m01, m12, m20});
-        for (int k = 0; k < 4; ++k) out.originalFace.push_back(FaceId(f));
+        out.originalFace.insert(out.originalFace.end(), out.mesh.triangles.size() - before, FaceId(f));
     }
     return out;
 }
@@ -120,6 +143,17 @@ std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundary
     return closed + boundaryTiles;
 }
 
+namespace {
+
+std::uint32_t levelsToLengthen(std::size_t loopEdges, const RefinementRule& rule) {
+    // Every level doubles the loop's edge count.
+    std::uint32_t l = 0;
+    for (std::size_t e = loopEdges; e < rule.minLoopEdges && l < rule.maxLevels; e *= 2) ++l;
+    return l;
+}
+
+} // namespace
+
 std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he, const RefinementRule& rule) {
     const std::uint32_t nc = he.componentCount();
     const std::vector<std::uint32_t>& componentOf = he.faceComponents();
@@ -127,17 +161,12 @@ std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he, 
     for (FaceId f = 0; f < he.faceCount(); ++f) ++faces[componentOf[f]];
     for (VertexId v = 0; v < he.vertexCount(); ++v)
         if (!he.isIsolated(v)) ++vertices[componentOf[HalfedgeMesh::face(he.vertexHalfedge(v))]];
-    std::vector<std::uint32_t> levels(nc, 0);
-    auto atLeast = [&](std::uint32_t c, std::uint32_t l) { levels[c] = std::max(levels[c], l); };
     for (const std::vector<HalfedgeId>& loop : he.boundaryLoops()) {
         const std::uint32_t c = componentOf[HalfedgeMesh::face(loop.front())];
         ++loops[c];
         boundaryHalfedges[c] += loop.size();
-        // Every level doubles each loop's edge count.
-        std::uint32_t l = 0;
-        for (std::size_t e = loop.size(); e < rule.minLoopEdges && l < rule.maxLevels; e *= 2) ++l;
-        atLeast(c, l);
     }
+    std::vector<std::uint32_t> levels(nc, 0);
     for (std::uint32_t c = 0; c < nc; ++c) {
         const std::uint64_t edges = (3 * faces[c] + boundaryHalfedges[c]) / 2;
         const std::int64_t chi = std::int64_t(vertices[c]) - std::int64_t(edges) + std::int64_t(faces[c]);
@@ -145,16 +174,25 @@ std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he, 
         const std::uint64_t need =
             std::uint64_t(rule.facesPerTile) * minimumTilesForTopology(genus, loops[c]);
         std::uint64_t n = faces[c];
-        std::uint32_t l = 0;
-        for (; n < need && l < rule.maxLevels; n *= 4) ++l;
-        atLeast(c, l);
+        for (; n < need && levels[c] < rule.maxLevels; n *= 4) ++levels[c];
     }
     return levels;
 }
 
+std::vector<std::vector<HalfedgeId>> shortBoundaryLoops(const HalfedgeMesh& he, const RefinementRule& rule) {
+    std::vector<std::vector<HalfedgeId>> out;
+    for (std::vector<HalfedgeId>& loop : he.boundaryLoops())
+        if (levelsToLengthen(loop.size(), rule) > 0) out.push_back(std::move(loop));
+    return out;
+}
+
 std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule) {
-    const std::vector<std::uint32_t> levels = refinementLevelsPerComponent(HalfedgeMesh(mesh), rule);
-    return levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
+    const HalfedgeMesh he(mesh);
+    std::uint32_t levels = 0;
+    for (std::uint32_t l : refinementLevelsPerComponent(he, rule)) levels = std::max(levels, l);
+    for (const std::vector<HalfedgeId>& loop : he.boundaryLoops())
+        levels = std::max(levels, levelsToLengthen(loop.size(), rule));
+    return levels;
 }
 
 } // namespace mrmesh

@@ -15,8 +15,10 @@
 // least that gives it an interior vertex for the corner where its three tiles meet. Also
 // refine once more after a failed site selection (RefinedTiling.h).
 //
-// The rule is per component: components share no edge, so each one can be refined to its own
-// level with no T-junction, and a stray triangle beside a big scan costs the scan nothing.
+// The face-count rule is per component: components share no edge, so each one is refined to
+// its own level with no T-junction, and a stray triangle beside a big scan costs the scan
+// nothing. The loop rule is local: only the faces at a short loop are refined (red-green, so
+// that the refinement stays conforming).
 #pragma once
 
 #include "mesh/HalfedgeMesh.h"
@@ -29,8 +31,11 @@ namespace mrmesh {
 
 struct SubdividedMesh {
     TriangleMesh mesh;
-    // The face of the input that each new face lies in (new faces 4f..4f+3 come from face f).
+    // The face of the input that each new face lies in; a face's children are consecutive,
+    // in input face order (faces 4f..4f+3 come from face f when every face is split).
     std::vector<FaceId> originalFace;
+    std::uint32_t facesSplit = 0;    // split 4-to-1
+    std::uint32_t facesBisected = 0; // split in two by the midpoint of their one split edge
 };
 
 // The original vertices keep their ids; each edge's midpoint is appended once, in order of
@@ -38,10 +43,11 @@ struct SubdividedMesh {
 // by their two vertex ids), so non-manifold input stays as non-manifold as it was.
 SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh);
 
-// Splits only the faces with splitFace[f] != 0, each into its 4 children (in place of it, so
-// face order is kept); the others are copied. A split face and a kept face must not share an
-// edge (that would leave a T-junction): select whole components. Throws std::invalid_argument
-// when they do, or when splitFace is not one flag per face.
+// Local refinement with no T-junction (red-green): the faces with splitFace[f] != 0 are split
+// 4-to-1, and so is every face that ends up with two or three split edges; a face with one
+// split edge is bisected from its opposite corner. The surface is unchanged. Selecting whole
+// components bisects nothing. Throws std::invalid_argument when splitFace is not one flag per
+// face.
 SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh, const std::vector<std::uint8_t>& splitFace);
 
 struct RefinementRule {
@@ -61,12 +67,18 @@ std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundary
 // Edge counts of the boundary loops, ascending.
 std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh);
 
-// How many midpoint subdivisions the rule asks for, per component of he (numbered as
-// he.faceComponents()): 0 where the component is fine enough.
+// How many whole-component midpoint subdivisions the face-count rule asks for, per component
+// of he (numbered as he.faceComponents()): 0 where the component has faces enough.
 std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he,
                                                         const RefinementRule& rule = {});
 
-// The largest of them (mesh must be manifold and oriented).
+// The boundary loops with fewer than rule.minLoopEdges edges. They are lengthened by local
+// refinement of the faces at their vertices (RefinedTiling.h), not of their whole component:
+// a scan's small holes would otherwise refine the whole scan.
+std::vector<std::vector<HalfedgeId>> shortBoundaryLoops(const HalfedgeMesh& he,
+                                                        const RefinementRule& rule = {});
+
+// The most levels any part of the mesh gets from either rule (mesh manifold and oriented).
 std::uint32_t refinementLevelsForTiling(const TriangleMesh& mesh, const RefinementRule& rule = {});
 
 } // namespace mrmesh

@@ -10,12 +10,10 @@ namespace mrmesh {
 
 namespace {
 
-// Splits the faces whose component is flagged; components and the input face of each new face
-// follow the children.
-void refineComponents(RefinedTiling& r, std::vector<std::uint32_t>& componentOfFace,
-                      const std::vector<std::uint8_t>& refineComponent) {
-    std::vector<std::uint8_t> split(r.mesh.faceCount());
-    for (FaceId f = 0; f < split.size(); ++f) split[f] = refineComponent[componentOfFace[f]];
+// Splits the flagged faces (with the closure of subdivideMidpoint); components and the input
+// face of each new face follow the children.
+void refineFaces(RefinedTiling& r, std::vector<std::uint32_t>& componentOfFace,
+                 const std::vector<std::uint8_t>& split) {
     SubdividedMesh s = subdivideMidpoint(r.mesh, split);
     std::vector<std::uint32_t> component(s.originalFace.size());
     for (FaceId f = 0; f < s.originalFace.size(); ++f) {
@@ -25,6 +23,7 @@ void refineComponents(RefinedTiling& r, std::vector<std::uint32_t>& componentOfF
     r.mesh = std::move(s.mesh);
     r.originalFace = std::move(s.originalFace);
     componentOfFace = std::move(component);
+    r.facesBisected += s.facesBisected;
 }
 
 } // namespace
@@ -35,47 +34,49 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
     r.mesh = mesh;
     r.originalFace.resize(mesh.faceCount());
     std::iota(r.originalFace.begin(), r.originalFace.end(), FaceId(0));
-    std::vector<std::uint32_t> componentOfFace;
-    std::vector<std::uint32_t> wanted;
+    std::vector<std::uint32_t> componentOfFace, wanted;
     {
         const HalfedgeMesh he(mesh);
         componentOfFace = he.faceComponents();
         wanted = refinementLevelsPerComponent(he, rule);
     }
     const std::uint32_t components = std::uint32_t(wanted.size());
-    std::vector<std::uint64_t> facesOf(components, 0);
-    for (std::uint32_t c : componentOfFace) ++facesOf[c];
-    std::vector<std::uint32_t> levelOf(components, 0);
-    // Refines the flagged components once, unless that would take the mesh past the face cap.
-    auto refine = [&](const std::vector<std::uint8_t>& flagged) {
-        std::uint64_t after = r.mesh.faceCount();
-        for (std::uint32_t c = 0; c < components; ++c) after += flagged[c] ? 3 * facesOf[c] : 0;
-        if (after > rule.maxRefinedFaces) return false;
-        refineComponents(r, componentOfFace, flagged);
-        for (std::uint32_t c = 0; c < components; ++c)
-            if (flagged[c]) {
-                facesOf[c] *= 4;
-                ++levelOf[c];
-            }
-        r.levels = std::max(r.levels, *std::max_element(levelOf.begin(), levelOf.end()));
+    // Refines the flagged faces once, unless that would take the mesh past the face cap (the
+    // closure adds a few faces more; the cap is a guard against exhausting memory, not a
+    // count to meet exactly).
+    auto refine = [&](const std::vector<std::uint8_t>& split) {
+        const std::uint64_t flagged = std::uint64_t(std::count(split.begin(), split.end(), 1));
+        if (flagged == 0 || r.mesh.faceCount() + 3 * flagged > rule.maxRefinedFaces) return false;
+        refineFaces(r, componentOfFace, split);
+        ++r.levels;
         return true;
     };
-    for (;;) {
-        std::vector<std::uint8_t> flagged(components, 0);
-        bool any = false;
-        for (std::uint32_t c = 0; c < components; ++c) {
-            flagged[c] = levelOf[c] < wanted[c];
-            any = any || flagged[c];
+    // Each step splits the components below their face-count level whole, and the faces at
+    // the vertices of every loop still too short; the loop's edges are all split, so its
+    // length doubles.
+    std::vector<std::uint32_t> levelOf(components, 0);
+    for (std::uint32_t step = 0; step < rule.maxLevels; ++step) {
+        std::vector<std::uint8_t> wholeComponent(components, 0);
+        for (std::uint32_t c = 0; c < components; ++c) wholeComponent[c] = levelOf[c] < wanted[c];
+        std::vector<std::uint8_t> split(r.mesh.faceCount(), 0);
+        for (FaceId f = 0; f < split.size(); ++f) split[f] = wholeComponent[componentOfFace[f]];
+        const HalfedgeMesh he(r.mesh);
+        for (const std::vector<HalfedgeId>& loop : shortBoundaryLoops(he, rule)) {
+            if (wholeComponent[componentOfFace[HalfedgeMesh::face(loop.front())]]) continue;
+            ++r.loopsLengthened;
+            for (HalfedgeId h : loop)
+                he.forEachOutgoing(he.from(h), [&](HalfedgeId o) { split[HalfedgeMesh::face(o)] = 1; });
         }
-        if (!any || !refine(flagged)) break;
+        if (!refine(split)) break;
+        for (std::uint32_t c = 0; c < components; ++c) levelOf[c] += wholeComponent[c];
     }
     for (std::uint32_t retries = 0;; ++retries) {
         ++r.attempts;
         HalfedgeMesh he(r.mesh);
         r.tiling = selectVoronoiTiles(he, r.mesh.positions, options);
         if (r.tiling.satisfied) return r;
-        // The failure does not say which component it met: retry with every one refined.
-        if (retries >= rule.retryLevels || !refine(std::vector<std::uint8_t>(components, 1))) break;
+        // The failure does not say which component it met: retry with every face refined.
+        if (retries >= rule.retryLevels || !refine(std::vector<std::uint8_t>(r.mesh.faceCount(), 1))) break;
     }
     r.useOriginalAsBase = true;
     return r;

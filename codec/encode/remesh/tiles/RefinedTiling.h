@@ -9,16 +9,19 @@
 namespace mrmesh {
 
 struct RefinedTiling {
-    TriangleMesh mesh;                // the mesh that was tiled: the input or a midpoint refinement
-    std::vector<FaceId> originalFace; // per face of mesh, the input face it lies in
-    std::uint32_t levels = 0;         // midpoint subdivisions applied to the most refined component
+    TriangleMesh mesh;                 // the mesh that was tiled: the input or a midpoint refinement
+    std::vector<FaceId> originalFace;  // per face of mesh, the input face it lies in
+    std::uint32_t levels = 0;          // refinement steps applied (the most any face went through)
+    std::uint32_t loopsLengthened = 0; // short boundary loops refined locally, counted per step
+    std::uint64_t facesBisected = 0;   // by the closure of the local refinement
     std::uint32_t attempts = 0;
     VoronoiTiling tiling;           // satisfied, or the last attempt's failure
     bool useOriginalAsBase = false; // no attempt succeeded: use the input itself as K^0
 };
 
-// Refines each component by refinementLevelsPerComponent, then tiles; after a failure refines
-// every component once more and retries, up to rule.retryLevels times (coarse sliver meshes with many holes,
+// Refines each component by refinementLevelsPerComponent and the faces at short boundary
+// loops locally (MidpointSubdivision.h), then tiles; after a failure refines every face once
+// more and retries, up to rule.retryLevels times (coarse sliver meshes with many holes,
 // such as featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
 RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
                                  const RefinementRule& rule = {});
