@@ -3,6 +3,7 @@
 #include "frontend/Json.h"
 #include "frontend/MrmInput.h"
 #include "mesh/Error.h"
+#include "mesh/MessageText.h"
 
 #include <cstdio>
 #include <memory>
@@ -29,7 +30,8 @@ int runInfo(const InfoCommandOptions& o, const Context&) {
     }
     std::printf("%s: .mrm format version %u%s\n", o.input.c_str(), format::kFormatVersion,
                 file.complete ? "" : " (partial file)");
-    if (!file.name.empty()) std::printf("  name          %s\n", file.name.c_str());
+    // The name is valid UTF-8 (the reader checks it) but may hold control characters.
+    if (!file.name.empty()) std::printf("  name          %s\n", escapeForMessage(file.name).c_str());
     std::printf("  base complex  %u vertices, %u faces, %u component(s)\n", h.baseVertexCount,
                 h.baseFaceCount, h.componentCount);
     std::printf("  levels        %d (%s wavelets), %llu coefficients, step %.6g\n", h.levels, wavelet,

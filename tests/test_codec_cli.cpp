@@ -203,3 +203,22 @@ TEST_CASE("decodeRejectsFilesThatAreNotMrm") {
     CHECK(!d.err.empty());
     CHECK(runCli({"info", (tempDir() / "missing.mrm").string()}).exitCode == 2);
 }
+
+TEST_CASE("infoEscapesControlCharactersOfTheStoredName") {
+    // The stored name is the input's file name, which may hold any byte but '/' and NUL: an
+    // escape sequence in it must not reach the terminal through `info`.
+    const fs::path input = tempDir() / "spot\x1b[31m\tred.obj";
+    fs::copy_file(sample("spot.obj"), input, fs::copy_options::overwrite_existing);
+    const fs::path mrm = tempDir() / "named.mrm";
+    CliResult r = runCli({"encode", input.string(), mrm.string(), "--eps1", "2%", "--quiet"});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CliResult json = runCli({"info", mrm.string(), "--json"});
+    REQUIRE(json.exitCode == 0);
+    CHECK(nlohmann::json::parse(json.out)["name"] == "spot\x1b[31m\tred.obj"); // JSON escapes it itself
+    CliResult text = runCli({"info", mrm.string()});
+    REQUIRE(text.exitCode == 0);
+    CHECK(text.out.find('\x1b') == std::string::npos);
+    CHECK(text.out.find('\t') == std::string::npos);
+    CHECK(text.out.find("spot\\x1b[31m\\tred.obj") != std::string::npos);
+}
