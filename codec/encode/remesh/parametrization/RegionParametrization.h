@@ -13,6 +13,8 @@
 #include "codec/encode/remesh/paths/DelaunayComplex.h"
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 namespace mrmesh {
 
@@ -28,6 +30,14 @@ struct RegionParametrizationStats {
 void parametrizeRegion(RegionMesh& w, std::uint32_t f, const Triangle& baseFace,
                        const std::vector<VertexId>& vertexOnMesh, std::vector<Barycentric>& params,
                        const HarmonicMapOptions& harmonic, RegionParametrizationStats& stats);
+
+// parametrizeRegion for each of `regions` (ids into baseFaces), on both cores: the maps are
+// solved side by side, then written back in the given order, so the result is the serial one.
+// The first region in that order that fails is the one whose Error(Mesh) is thrown.
+void parametrizeRegionsOf(RegionMesh& w, std::span<const std::uint32_t> regions,
+                          const std::vector<Triangle>& baseFaces, const std::vector<VertexId>& vertexOnMesh,
+                          std::vector<Barycentric>& params, const HarmonicMapOptions& harmonic,
+                          RegionParametrizationStats& stats);
 
 // Consumes the complex's mesh (M' is moved into the result). Chords of the regions are split
 // first (the boundary is unchanged). Throws Error(Mesh) when a region's map does not embed.

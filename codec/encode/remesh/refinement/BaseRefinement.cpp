@@ -349,11 +349,11 @@ bool BaseComplexEditor::insertVertex(VertexId v, BaseRefinementStats& stats) {
 
 Parametrization BaseComplexEditor::finish(const HarmonicMapOptions& harmonic, BaseRefinementStats& stats) {
     RegionParametrizationStats rs;
-    for (std::uint32_t f = 0; f < baseFaces_.size(); ++f) {
-        if (!changed_[f]) continue;
-        parametrizeRegion(w_, f, baseFaces_[f], vertexOnMesh_, params_, harmonic, rs);
-        ++stats.regionsRemapped;
-    }
+    std::vector<std::uint32_t> changed;
+    for (std::uint32_t f = 0; f < baseFaces_.size(); ++f)
+        if (changed_[f]) changed.push_back(f);
+    parametrizeRegionsOf(w_, changed, baseFaces_, vertexOnMesh_, params_, harmonic, rs);
+    stats.regionsRemapped += std::uint32_t(changed.size());
     stats.weightFallbacks += rs.weightFallbacks;
     stats.chordsSplit += rs.chordsSplit;
     Parametrization p;
