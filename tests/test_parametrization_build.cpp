@@ -2,7 +2,9 @@
 // M's surface, and usable end to end by the §7 resampling and error bound.
 #include "codec/encode/remesh/BuildParametrization.h"
 #include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
+#include "codec/encode/remesh/parametrization/RegionParametrization.h"
 #include "codec/encode/remesh/tiles/MidpointSubdivision.h"
+#include "codec/encode/remesh/tiles/RefinedTiling.h"
 #include "support/BaseComplexChecks.h"
 #include "support/Shapes.h"
 #include "support/SharedMeshes.h"
@@ -85,4 +87,34 @@ TEST_CASE("coarseShapesGetABaseComplexOrTheTrivialParametrization") {
             test::checkBaseComplex(m, b);
         }
     }
+}
+
+TEST_CASE("regionMapsSolvedSideBySideEqualTheSerialOnes") {
+    // parametrizeRegions solves the charts on both cores and writes them back in region order;
+    // the result must be the serial one, bit for bit, chord splits included.
+    // 12k faces: enough for two workers.
+    const TriangleMesh m = test::torus(128, 48);
+    const RefinedTiling tiling = tileWithRefinement(m);
+    REQUIRE_FALSE(tiling.useOriginalAsBase);
+    const HalfedgeMesh he(tiling.mesh);
+    DelaunayComplex dc = buildInitialDelaunayComplex(tiling.mesh, he, tiling.tiling, DelaunayOptions{});
+    DelaunayComplex serial = dc;
+    RegionParametrizationStats parallelStats, serialStats;
+    const Parametrization p = parametrizeRegions(std::move(dc), HarmonicMapOptions{}, parallelStats);
+    std::vector<Barycentric> params(3 * serial.mesh.triangles.size());
+    for (std::uint32_t f = 0; f < serial.faces.size(); ++f)
+        parametrizeRegion(serial.mesh, f, serial.faces[f], serial.vertexOnMesh, params, HarmonicMapOptions{},
+                          serialStats);
+    params.resize(3 * serial.mesh.triangles.size());
+    MESSAGE(serial.faces.size() << " regions, " << serialStats.chordsSplit << " chords split");
+    CHECK(parallelStats.harmonicMaps == serialStats.harmonicMaps);
+    CHECK(parallelStats.chordsSplit == serialStats.chordsSplit);
+    REQUIRE(p.mesh.triangles == serial.mesh.triangles);
+    REQUIRE(p.mesh.positions.size() == serial.mesh.positions.size());
+    for (std::size_t v = 0; v < p.mesh.positions.size(); ++v)
+        CHECK(p.mesh.positions[v] == serial.mesh.positions[v]);
+    REQUIRE(p.cornerParams.size() == params.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < params.size(); ++i) differing += !(p.cornerParams[i] == params[i]);
+    CHECK(differing == 0);
 }

@@ -124,7 +124,7 @@ void parametrizeRegionsOf(RegionMesh& w, std::span<const std::uint32_t> regions,
     std::vector<std::exception_ptr> failed(regions.size());
     std::uint64_t faces = 0;
     for (std::uint32_t f : regions) faces += w.facesOfLabel[f].size();
-    const unsigned workers = parallelWorkers(faces, 20000);
+    const unsigned workers = parallelWorkers(faces, 4096);
     parallelFor(regions.size(), workers, 1, [&](std::uint64_t i, unsigned) {
         try {
             const std::uint32_t f = regions[i];
