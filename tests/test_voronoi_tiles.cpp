@@ -466,6 +466,22 @@ TEST_CASE("voronoiTilesOfAlligator") {
 TEST_CASE("voronoiTilesOfFeatureTypeWithSixteenHoles") {
     checkSharedMesh("featuretype.stl");
 }
+TEST_CASE("tilingRetriesOnlyWhileTheMeshIsCoarse") {
+    // featuretype.stl's direct attempt fails and its retries succeed; with the mesh above the
+    // retry cap, no retry is made and the failure is the result.
+    std::string path = test::requireSharedMesh("featuretype.stl");
+    if (path.empty()) return;
+    const TriangleMesh m = test::readCleanMesh(path);
+    RefinementRule noRetry;
+    noRetry.maxFacesToRetry = m.faceCount() - 1;
+    RefinedTiling r = tileWithRefinement(m, {}, noRetry);
+    CHECK(r.attempts == 1);
+    CHECK(r.useOriginalAsBase);
+    CHECK_FALSE(r.tiling.reason.empty());
+    RefinedTiling retried = tileWithRefinement(m);
+    CHECK(retried.attempts > 1);
+    CHECK_FALSE(retried.useOriginalAsBase);
+}
 // Single triangles, each its own component with a loop of three edges: refined first.
 TEST_CASE("voronoiTilesOfIsolatedTrianglesAfterRefinement") {
     checkSharedMesh("draco_isolated_triangles.obj");

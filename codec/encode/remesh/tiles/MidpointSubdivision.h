@@ -55,6 +55,10 @@ struct RefinementRule {
     std::uint32_t minLoopEdges = 12; // four boundary edges for each of a loop's three tiles
     std::uint32_t maxLevels = 4;     // for coarse inputs; each level multiplies the face count by 4
     std::uint32_t retryLevels = 2;   // further levels tried after failed site selections
+    // Retries are for coarse meshes, whose tiles lack faces to be repaired with; a mesh this
+    // fine that fails has a cause refinement keeps (a hub keeps its valence), and a retry at
+    // 4x its faces would cost minutes before the same failure.
+    std::uint64_t maxFacesToRetry = 250'000;
     // Retries refine every component, and many coarse components add up: no level is taken
     // past this many faces (the tiling then tries as it is, and fails over to K⁰ = M rather
     // than exhausting memory).

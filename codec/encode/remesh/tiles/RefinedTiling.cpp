@@ -76,7 +76,9 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
         r.tiling = selectVoronoiTiles(he, r.mesh.positions, options);
         if (r.tiling.satisfied) return r;
         // The failure does not say which component it met: retry with every face refined.
-        if (retries >= rule.retryLevels || !refine(std::vector<std::uint8_t>(r.mesh.faceCount(), 1))) break;
+        if (retries >= rule.retryLevels || r.mesh.faceCount() > rule.maxFacesToRetry ||
+            !refine(std::vector<std::uint8_t>(r.mesh.faceCount(), 1)))
+            break;
     }
     r.useOriginalAsBase = true;
     return r;

@@ -22,7 +22,8 @@ struct RefinedTiling {
 // Refines each component by refinementLevelsPerComponent and the faces at short boundary
 // loops locally (MidpointSubdivision.h), then tiles; after a failure refines every face once
 // more and retries, up to rule.retryLevels times (coarse sliver meshes with many holes,
-// such as featuretype.stl, need two). Throws Error(Mesh) for a non-manifold input.
+// such as featuretype.stl, need two) and while the mesh has at most rule.maxFacesToRetry
+// faces. Throws Error(Mesh) for a non-manifold input.
 RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions& options = {},
                                  const RefinementRule& rule = {});
 
