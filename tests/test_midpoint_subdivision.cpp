@@ -61,6 +61,15 @@ void checkExactRefinement(const TriangleMesh& m) {
     CHECK_NOTHROW(HalfedgeMesh{s.mesh});
 }
 
+// Edge counts of the boundary loops, ascending.
+std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& m) {
+    std::vector<std::size_t> lengths;
+    for (const std::vector<HalfedgeId>& loop : HalfedgeMesh(m).boundaryLoops())
+        lengths.push_back(loop.size());
+    std::sort(lengths.begin(), lengths.end());
+    return lengths;
+}
+
 } // namespace
 
 TEST_CASE("midpointSubdivisionKeepsTheSurfaceAndTopology") {

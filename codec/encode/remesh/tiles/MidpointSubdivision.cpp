@@ -82,10 +82,10 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh, const std::vector<std
             out.mesh.triangles.push_back({t[1], m[1], m[0]});
             out.mesh.triangles.push_back({t[2], m[2], m[1]});
             out.mesh.triangles.push_back({m[0], m[1], m[2]});
-        } else if (int k = m[0] != kInvalidId   ? 0
-                           : m[1] != kInvalidId ? 1
-                           : m[2] != kInvalidId ? 2
-                                                : -1;
+        } else if (const int k = m[0] != kInvalidId   ? 0
+                                 : m[1] != kInvalidId ? 1
+                                 : m[2] != kInvalidId ? 2
+                                                      : -1;
                    k >= 0) {
             // Edge k runs from corner k to corner k + 1: both halves see the opposite corner.
             ++out.facesBisected;
@@ -97,40 +97,6 @@ SubdividedMesh subdivideMidpoint(const TriangleMesh& mesh, const std::vector<std
         out.originalFace.insert(out.originalFace.end(), out.mesh.triangles.size() - before, FaceId(f));
     }
     return out;
-}
-
-std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh) {
-    // Boundary edges are the undirected edges used once; their connected components through
-    // shared vertices are the loops (two loops pinched at a vertex count as one: a lower bound
-    // on refinement, never more than needed).
-    std::vector<std::pair<VertexId, VertexId>> edges;
-    for (const Triangle& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) edges.push_back(std::minmax(t[k], t[(k + 1) % 3]));
-    std::sort(edges.begin(), edges.end());
-    std::vector<std::pair<VertexId, VertexId>> boundary;
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        while (j < edges.size() && edges[j] == edges[i]) ++j;
-        if (j - i == 1) boundary.push_back(edges[i]);
-        i = j;
-    }
-    std::vector<VertexId> parent(mesh.positions.size());
-    for (VertexId v = 0; v < parent.size(); ++v) parent[v] = v;
-    auto root = [&](VertexId v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];
-        return v;
-    };
-    for (const auto& [a, b] : boundary) {
-        VertexId ra = root(a), rb = root(b);
-        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-    }
-    std::vector<std::size_t> edgesAt(mesh.positions.size(), 0);
-    for (const auto& e : boundary) ++edgesAt[root(e.first)];
-    std::vector<std::size_t> lengths;
-    for (std::size_t n : edgesAt)
-        if (n > 0) lengths.push_back(n);
-    std::sort(lengths.begin(), lengths.end());
-    return lengths;
 }
 
 std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundaryLoops) {

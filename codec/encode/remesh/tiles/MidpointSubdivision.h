@@ -68,9 +68,6 @@ struct RefinementRule {
 // The smallest number of tiles a component of this topology can be tiled with (see above).
 std::uint32_t minimumTilesForTopology(std::int64_t genus, std::uint64_t boundaryLoops);
 
-// Edge counts of the boundary loops, ascending.
-std::vector<std::size_t> boundaryLoopLengths(const TriangleMesh& mesh);
-
 // How many whole-component midpoint subdivisions the face-count rule asks for, per component
 // of he (numbered as he.faceComponents()): 0 where the component has faces enough.
 std::vector<std::uint32_t> refinementLevelsPerComponent(const HalfedgeMesh& he,

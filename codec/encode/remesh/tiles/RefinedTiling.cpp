@@ -34,12 +34,10 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
     r.mesh = mesh;
     r.originalFace.resize(mesh.faceCount());
     std::iota(r.originalFace.begin(), r.originalFace.end(), FaceId(0));
-    std::vector<std::uint32_t> componentOfFace, wanted;
-    {
-        const HalfedgeMesh he(mesh);
-        componentOfFace = he.faceComponents();
-        wanted = refinementLevelsPerComponent(he, rule);
-    }
+    // The halfedges of r.mesh as it is now: rebuilt after each refinement only.
+    HalfedgeMesh he(mesh);
+    std::vector<std::uint32_t> componentOfFace = he.faceComponents();
+    const std::vector<std::uint32_t> wanted = refinementLevelsPerComponent(he, rule);
     const std::uint32_t components = std::uint32_t(wanted.size());
     // Refines the flagged faces once, unless that would take the mesh past the face cap (the
     // closure adds a few faces more; the cap is a guard against exhausting memory, not a
@@ -48,6 +46,7 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
         const std::uint64_t flagged = std::uint64_t(std::count(split.begin(), split.end(), 1));
         if (flagged == 0 || r.mesh.faceCount() + 3 * flagged > rule.maxRefinedFaces) return false;
         refineFaces(r, componentOfFace, split);
+        he = HalfedgeMesh(r.mesh);
         ++r.levels;
         return true;
     };
@@ -60,7 +59,6 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
         for (std::uint32_t c = 0; c < components; ++c) wholeComponent[c] = levelOf[c] < wanted[c];
         std::vector<std::uint8_t> split(r.mesh.faceCount(), 0);
         for (FaceId f = 0; f < split.size(); ++f) split[f] = wholeComponent[componentOfFace[f]];
-        const HalfedgeMesh he(r.mesh);
         for (const std::vector<HalfedgeId>& loop : shortBoundaryLoops(he, rule)) {
             if (wholeComponent[componentOfFace[HalfedgeMesh::face(loop.front())]]) continue;
             ++r.loopsLengthened;
@@ -72,7 +70,6 @@ RefinedTiling tileWithRefinement(const TriangleMesh& mesh, const VoronoiOptions&
     }
     for (std::uint32_t retries = 0;; ++retries) {
         ++r.attempts;
-        HalfedgeMesh he(r.mesh);
         r.tiling = selectVoronoiTiles(he, r.mesh.positions, options);
         if (r.tiling.satisfied) return r;
         // The failure does not say which component it met: retry with every face refined.
