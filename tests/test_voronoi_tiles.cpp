@@ -14,8 +14,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -521,4 +523,75 @@ TEST_CASE("voronoiTilingWithBoundaryIsDeterministic") {
     CHECK(a.tileOfFace == b.tileOfFace);
     CHECK(a.siteFace == b.siteFace);
     CHECK(a.boundarySiteVertex == b.boundarySiteVertex);
+}
+
+namespace {
+
+// A unit sphere as a latitude-longitude grid whose north pole is a hub of `segments` faces
+// reaching down to polar angle `fanAngle`, with `holes` gaps of two rings just below the fan.
+TriangleMesh sphereWithPoleFanAndHoles(int segments, int rings, double fanAngle, int holes) {
+    TriangleMesh m;
+    m.positions.push_back({0, 0, 1});
+    for (int i = 0; i < rings; ++i) {
+        const double theta = fanAngle + (std::numbers::pi - fanAngle) * i / rings;
+        for (int j = 0; j < segments; ++j) {
+            const double phi = 2 * std::numbers::pi * j / segments;
+            m.positions.push_back(
+                {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)});
+        }
+    }
+    m.positions.push_back({0, 0, -1});
+    auto id = [&](int i, int j) { return VertexId(1 + i * segments + (j % segments)); };
+    const VertexId south = VertexId(m.positions.size() - 1);
+    std::set<std::pair<int, int>> gap;
+    for (int h = 0; h < holes; ++h)
+        for (int j = h * segments / holes; j < h * segments / holes + segments / (2 * holes); ++j) {
+            gap.insert({1, j});
+            gap.insert({2, j});
+        }
+    for (int j = 0; j < segments; ++j) m.triangles.push_back({0, id(0, j), id(0, j + 1)});
+    for (int i = 0; i + 1 < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            if (gap.count({i, j})) continue;
+            m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    for (int j = 0; j < segments; ++j) m.triangles.push_back({south, id(rings - 1, j + 1), id(rings - 1, j)});
+    return m;
+}
+
+} // namespace
+
+TEST_CASE("voronoiTilesPutTheWholeFanOfASmallHubInOneTile") {
+    const TriangleMesh m = sphereWithPoleFanAndHoles(400, 40, 0.3, 12);
+    REQUIRE(analyzeTopology(m).manifold());
+    TiledMesh withRule = tile(m);
+    VoronoiOptions off;
+    off.hubValence = 0;
+    TiledMesh without = tile(m, off);
+    report("pole fan of 400 with the hub rule", withRule);
+    report("pole fan of 400 without it", without);
+    if (!without.tiling.satisfied) MESSAGE("without the rule: " << without.tiling.reason);
+    REQUIRE(withRule.tiling.satisfied);
+    checkTiling(m, withRule.tiling);
+    // The pole (vertex 0) and the south pole (its fan of 400 faces is a small part of the
+    // sphere too) are inside one tile each.
+    for (VertexId hub : {VertexId(0), VertexId(m.positions.size() - 1)}) {
+        std::set<std::uint32_t> tilesAtHub;
+        for (FaceId f = 0; f < m.triangles.size(); ++f)
+            if (std::find(m.triangles[f].begin(), m.triangles[f].end(), hub) != m.triangles[f].end())
+                tilesAtHub.insert(withRule.tiling.tileOfFace[f]);
+        CHECK(tilesAtHub.size() == 1);
+    }
+}
+
+TEST_CASE("voronoiTilesShareAFanOfMoreThanAQuarterOfItsComponent") {
+    // An open cone is one fan: the rule must not apply, or no tile could be a proper disk
+    // with the apex inside; three wedges (the only valid tiling) must meet at the apex.
+    const TriangleMesh m = test::cone(2000, false);
+    TiledMesh t = tile(m);
+    REQUIRE(t.tiling.satisfied);
+    checkTiling(m, t.tiling);
+    std::set<std::uint32_t> tilesAtApex(t.tiling.tileOfFace.begin(), t.tiling.tileOfFace.end());
+    CHECK(tilesAtApex.size() == 3);
 }

@@ -12,8 +12,10 @@ namespace mrmesh {
 
 class DualGraph {
   public:
-    // positions are indexed by the mesh's vertex ids.
-    DualGraph(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions);
+    // positions are indexed by the mesh's vertex ids. Arcs across an edge at a vertex with more
+    // than hubValence faces, at most a quarter of its component's, cost nothing (0: no such
+    // rule), so that the first tile to reach a hub's fan takes all of it (see SiteSelection.h).
+    DualGraph(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions, std::uint32_t hubValence = 0);
 
     std::uint32_t nodeCount() const { return std::uint32_t(centroid_.size()); }
     const Vec3& centroid(FaceId f) const { return centroid_[f]; }

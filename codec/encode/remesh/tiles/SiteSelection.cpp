@@ -26,7 +26,7 @@ namespace {
 class SiteSelector {
   public:
     SiteSelector(const HalfedgeMesh& mesh, const std::vector<Vec3>& positions, const VoronoiOptions& options)
-        : mesh_(mesh), positions_(positions), options_(options), graph_(mesh, positions),
+        : mesh_(mesh), positions_(positions), options_(options), graph_(mesh, positions, options.hubValence),
           loops_(mesh.boundaryLoops()) {
         const std::uint32_t nf = mesh.faceCount();
         voronoi_.emplace(graph_);

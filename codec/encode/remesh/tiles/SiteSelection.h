@@ -50,6 +50,14 @@ struct VoronoiOptions {
     double shortCutFraction = 0.10; // §5.1: adjacent cuts shorter than this share of the perimeter
     bool applyShortCutRule = true;
     std::uint32_t maxSites = 0; // 0: the face count (every face a site is the hard limit)
+    // The fan of a vertex with more faces than this, and at most a quarter of its component's,
+    // is crossed at no cost (DualGraph.h): the first tile to reach it takes all of it, and the
+    // hub is inside that tile. Otherwise every tile that reaches the hub's rim takes a wedge of
+    // the fan, more than three tiles meet at the hub, and each repair only adds a wedge (a
+    // latitude-longitude pole of 840 faces failed that way). A larger fan must be shared by the
+    // few tiles its component has. 0 turns it off. 64 is also the number of repairs site
+    // selection makes at one vertex before it stops adding sites there.
+    std::uint32_t hubValence = 64;
 };
 
 // Why sites were added.
