@@ -80,6 +80,13 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     s.quantizationStep = r.compression.step;
     s.quantizationError = r.compression.quantizationError;
     s.checkpoints = checkpointRows(r.file.checkpoints);
+    s.trivialBase = r.remesh.base.stats.usedTrivial;
+    s.fallbackReason = r.remesh.base.stats.fallbackReason;
+    s.errorPerLevel = r.remesh.errorPerLevel;
+    if (r.remesh.refinement.used) {
+        s.refinementRounds = r.remesh.refinement.rounds;
+        s.tiledBaseFaces = r.remesh.refinement.baseFacesBefore;
+    }
     s.seconds["clean"] = input.cleanSeconds;
     for (const auto& [name, seconds] : r.remesh.seconds) s.seconds["remesh_" + name] = seconds;
     for (const auto& [name, seconds] : r.seconds) s.seconds[name] = seconds;

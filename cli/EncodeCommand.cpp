@@ -70,6 +70,9 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
                      o.output.c_str(), r.bytes.size(), s.baseFaces, s.level,
                      (unsigned long long)s.coefficients, (unsigned long long)s.faces, s.errorBound,
                      100.0 * s.errorBound / s.diagonal, s.eps1, s.errorBound - s.eps1);
+    if (!ctx.quiet && s.trivialBase)
+        std::fprintf(stderr, "%s: one level: the input is its own base complex (%s)\n", o.output.c_str(),
+                     s.fallbackReason.c_str());
     return 0;
 }
 

@@ -87,6 +87,11 @@ nlohmann::json encodeStatsJson(const EncoderStats& s) {
     j["quantization_step"] = s.quantizationStep;
     j["quantization_error"] = s.quantizationError;
     j["checkpoints"] = checkpointsJson(s.checkpoints);
+    j["used_trivial_base"] = s.trivialBase;
+    if (s.trivialBase) j["fallback_reason"] = s.fallbackReason;
+    j["error_per_level"] = s.errorPerLevel;
+    if (s.refinementRounds > 0)
+        j["refinement"] = {{"rounds", s.refinementRounds}, {"base_faces_before", s.tiledBaseFaces}};
     j["seconds"] = s.seconds;
     return j;
 }

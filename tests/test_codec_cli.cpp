@@ -222,3 +222,33 @@ TEST_CASE("infoEscapesControlCharactersOfTheStoredName") {
     CHECK(text.out.find('\t') == std::string::npos);
     CHECK(text.out.find("spot\\x1b[31m\\tred.obj") != std::string::npos);
 }
+
+TEST_CASE("encodeStatsSayWhenAndWhyTheInputIsItsOwnBaseComplex") {
+    // A cube of 12 triangles has fewer faces than any tiled base complex of it: one level.
+    const fs::path cube = tempDir() / "cube12.obj";
+    {
+        std::ofstream f(cube);
+        f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+             "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\n"
+             "f 4 1 5\nf 4 5 8\n";
+    }
+    const fs::path mrm = tempDir() / "cube12.mrm", stats = tempDir() / "cube12.json";
+    CliResult r = runCli({"encode", cube.string(), mrm.string(), "--stats", stats.string()});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.err.find("its own base complex") != std::string::npos);
+    const nlohmann::json s = readJsonFile(stats);
+    CHECK(s["used_trivial_base"] == true);
+    CHECK_FALSE(s["fallback_reason"].get<std::string>().empty());
+    CHECK(s["level"] == 0);
+    CHECK(s["base_faces"] == 12);
+
+    // A real multiresolution file says the opposite, with the error of every level it tried.
+    Encoded e = encode(sample("spot.obj"), "1%", "0.7%", "notTrivial");
+    CHECK(e.stats["used_trivial_base"] == false);
+    CHECK_FALSE(e.stats.contains("fallback_reason"));
+    const auto levels = e.stats["error_per_level"].get<std::vector<double>>();
+    REQUIRE(levels.size() == e.stats["level"].get<std::size_t>() + 1);
+    CHECK(levels.back() == e.stats["eps1"].get<double>());
+    CHECK(levels.back() <= e.stats["eps1_requested"].get<double>());
+}

@@ -111,6 +111,15 @@ struct EncoderStats {
     double quantizationStep = 0;                // [quantization_step]
     double quantizationError = 0;               // [quantization_error]
     std::vector<EncoderCheckpoint> checkpoints; // [checkpoints]
+    // [used_trivial_base] K⁰ is the input itself (one level, exact at J = 0), and
+    // [fallback_reason] why: no tiling, or a small input whose tolerance even a refined K⁰
+    // could not meet. Only inputs of at most a few hundred faces, or coarser than their tiles.
+    bool trivialBase = false;
+    std::string fallbackReason;
+    std::vector<double> errorPerLevel; // [error_per_level] exact L∞ of M^j, j = 0..J
+    // [refinement] K⁰ refined where the error is (Remesher.h): rounds, and base faces before.
+    std::uint32_t refinementRounds = 0;
+    std::uint32_t tiledBaseFaces = 0;
     // [seconds] per stage: "clean", "remesh_*", "analysis", "compression", ..., "total"
     std::map<std::string, double> seconds;
 };
