@@ -22,18 +22,18 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
     : triangles_(std::move(triangles)) {
     if (triangles_.empty()) return;
     lo_ = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    hi_ = {-lo_.u, -lo_.v};
+    hi_ = {-lo_.x, -lo_.y};
     for (const ParamTriangle& t : triangles_)
         for (const ParamPoint& p : t) {
-            lo_ = {std::min(lo_.u, p.u), std::min(lo_.v, p.v)};
-            hi_ = {std::max(hi_.u, p.u), std::max(hi_.v, p.v)};
+            lo_ = {std::min(lo_.x, p.x), std::min(lo_.y, p.y)};
+            hi_ = {std::max(hi_.x, p.x), std::max(hi_.y, p.y)};
         }
     // The base face covers half its bounding box, so 2n cells give about one triangle per
     // occupied cell.
     int side = std::max(1, int(std::ceil(std::sqrt(2.0 * double(triangles_.size())))));
     side = std::min(side, 4096);
     nx_ = ny_ = side;
-    double w = std::max(hi_.u - lo_.u, 1e-300), h = std::max(hi_.v - lo_.v, 1e-300);
+    double w = std::max(hi_.x - lo_.x, 1e-300), h = std::max(hi_.y - lo_.y, 1e-300);
     sx_ = nx_ / w;
     sy_ = ny_ / h;
 
@@ -41,8 +41,8 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
     cellBox_.resize(triangles_.size());
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) {
         const ParamTriangle& t = triangles_[i];
-        cellBox_[i] = {cellX(std::min({t[0].u, t[1].u, t[2].u})), cellY(std::min({t[0].v, t[1].v, t[2].v})),
-                       cellX(std::max({t[0].u, t[1].u, t[2].u})), cellY(std::max({t[0].v, t[1].v, t[2].v}))};
+        cellBox_[i] = {cellX(std::min({t[0].x, t[1].x, t[2].x})), cellY(std::min({t[0].y, t[1].y, t[2].y})),
+                       cellX(std::max({t[0].x, t[1].x, t[2].x})), cellY(std::max({t[0].y, t[1].y, t[2].y}))};
     }
     // The cells a triangle meets, row by row: the u-range of its intersection with the row's
     // strip (its corners inside the strip and its edges' crossings of the strip's lines),
@@ -57,15 +57,15 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
         }
         const ParamTriangle& t = triangles_[i];
         for (int y = b[1]; y <= b[3]; ++y) {
-            const double v0 = lo_.v + y / sy_, v1 = lo_.v + (y + 1) / sy_;
+            const double v0 = lo_.y + y / sy_, v1 = lo_.y + (y + 1) / sy_;
             double umin = std::numeric_limits<double>::infinity(), umax = -umin;
             for (int k = 0; k < 3; ++k) {
                 const ParamPoint &p = t[k], &q = t[(k + 1) % 3];
-                if ((p.v >= v0 || y == b[1]) && (p.v <= v1 || y == b[3]))
-                    umin = std::min(umin, p.u), umax = std::max(umax, p.u);
+                if ((p.y >= v0 || y == b[1]) && (p.y <= v1 || y == b[3]))
+                    umin = std::min(umin, p.x), umax = std::max(umax, p.x);
                 for (double c : {v0, v1})
-                    if ((p.v - c) * (q.v - c) < 0) {
-                        const double u = p.u + (c - p.v) / (q.v - p.v) * (q.u - p.u);
+                    if ((p.y - c) * (q.y - c) < 0) {
+                        const double u = p.x + (c - p.y) / (q.y - p.y) * (q.x - p.x);
                         umin = std::min(umin, u), umax = std::max(umax, u);
                     }
             }
@@ -91,12 +91,12 @@ ParamTriangleGrid::ParamTriangleGrid(std::vector<ParamTriangle> triangles)
 }
 
 int ParamTriangleGrid::cellX(double u) const {
-    double c = std::floor((u - lo_.u) * sx_);
+    double c = std::floor((u - lo_.x) * sx_);
     return int(std::clamp(c, 0.0, double(nx_ - 1)));
 }
 
 int ParamTriangleGrid::cellY(double v) const {
-    double c = std::floor((v - lo_.v) * sy_);
+    double c = std::floor((v - lo_.y) * sy_);
     return int(std::clamp(c, 0.0, double(ny_ - 1)));
 }
 
@@ -120,7 +120,7 @@ GridLocation ParamTriangleGrid::bestOf(std::span<const std::uint32_t> candidates
 
 GridLocation ParamTriangleGrid::locate(ParamPoint p) const {
     if (triangles_.empty()) return {};
-    std::size_t c = std::size_t(cellY(p.v)) * nx_ + cellX(p.u);
+    std::size_t c = std::size_t(cellY(p.y)) * nx_ + cellX(p.x);
     double minBary = 0;
     GridLocation found = bestOf(
         std::span<const std::uint32_t>(cellItems_.data() + cellStart_[c], cellStart_[c + 1] - cellStart_[c]),
@@ -158,7 +158,7 @@ std::vector<std::uint32_t> ParamTriangleGrid::candidatesInBox(ParamPoint lo, Par
         std::fill(marks.query.begin(), marks.query.end(), 0);
         marks.current = 1;
     }
-    const int x0 = cellX(lo.u), y0 = cellY(lo.v), x1 = cellX(hi.u), y1 = cellY(hi.v);
+    const int x0 = cellX(lo.x), y0 = cellY(lo.y), x1 = cellX(hi.x), y1 = cellY(hi.y);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             std::size_t c = std::size_t(y) * nx_ + x;

@@ -6,6 +6,7 @@
 // §6-7 only need those); the base face itself has area 1/2 there.
 #pragma once
 
+#include "codec/encode/remesh/maps/Vec2.h"
 #include "codec/encode/remesh/parametrization/Parametrization.h"
 
 #include <array>
@@ -15,27 +16,14 @@
 
 namespace mrmesh {
 
-struct ParamPoint {
-    double u = 0, v = 0;
-};
+// (u, v) of a base face's frame, as x and y: straight lines and areas are the plane's.
+using ParamPoint = Vec2;
 
 constexpr ParamPoint paramPoint(const Barycentric& b) {
     return {b[1], b[2]};
 }
 constexpr Barycentric toBarycentric(const ParamPoint& p) {
-    return {1.0 - p.u - p.v, p.u, p.v};
-}
-constexpr ParamPoint operator+(ParamPoint a, ParamPoint b) {
-    return {a.u + b.u, a.v + b.v};
-}
-constexpr ParamPoint operator-(ParamPoint a, ParamPoint b) {
-    return {a.u - b.u, a.v - b.v};
-}
-constexpr ParamPoint operator*(double s, ParamPoint a) {
-    return {s * a.u, s * a.v};
-}
-constexpr double cross(ParamPoint a, ParamPoint b) {
-    return a.u * b.v - a.v * b.u;
+    return {1.0 - p.x - p.y, p.x, p.y};
 }
 // Twice the signed area of (a, b, c); positive when counter-clockwise.
 constexpr double orient(ParamPoint a, ParamPoint b, ParamPoint c) {

@@ -70,16 +70,16 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
     // and are tested in every cell they share; a crossing evaluated twice changes no maximum.
     const double slack = 1e-9 / side;
     auto forCells = [&](const ParamEdge& e, auto&& f) {
-        const int y0 = cell(std::min(e.a.v, e.b.v)), y1 = cell(std::max(e.a.v, e.b.v));
-        const double dv = e.b.v - e.a.v;
+        const int y0 = cell(std::min(e.a.y, e.b.y)), y1 = cell(std::max(e.a.y, e.b.y));
+        const double dv = e.b.y - e.a.y;
         for (int y = y0; y <= y1; ++y) {
-            double umin = std::min(e.a.u, e.b.u), umax = std::max(e.a.u, e.b.u);
+            double umin = std::min(e.a.x, e.b.x), umax = std::max(e.a.x, e.b.x);
             if (y0 != y1 && dv != 0) {
-                double t0 = (double(y) / side - e.a.v) / dv, t1 = (double(y + 1) / side - e.a.v) / dv;
+                double t0 = (double(y) / side - e.a.y) / dv, t1 = (double(y + 1) / side - e.a.y) / dv;
                 if (t0 > t1) std::swap(t0, t1);
                 if (y == y0 || y == y1) t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
                 t0 = std::clamp(t0, 0.0, 1.0), t1 = std::clamp(t1, 0.0, 1.0);
-                const double ua = e.a.u + t0 * (e.b.u - e.a.u), ub = e.a.u + t1 * (e.b.u - e.a.u);
+                const double ua = e.a.x + t0 * (e.b.x - e.a.x), ub = e.a.x + t1 * (e.b.x - e.a.x);
                 umin = std::min(ua, ub), umax = std::max(ua, ub);
             }
             for (int x = cell(umin - slack); x <= cell(umax + slack); ++x) f(std::size_t(y) * side + x);
@@ -100,7 +100,7 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                 double denom = cross(dm, dk);
                 // Parallel edges meet, if at all, along an overlap whose ends are endpoints,
                 // which are evaluated as vertices.
-                double scale = std::hypot(dm.u, dm.v) * std::hypot(dk.u, dk.v);
+                double scale = std::hypot(dm.x, dm.y) * std::hypot(dk.x, dk.y);
                 if (!(std::abs(denom) > 1e-14 * scale)) continue;
                 double s = cross(k.a - m.a, dk) / denom;
                 double t = cross(k.a - m.a, dm) / denom;

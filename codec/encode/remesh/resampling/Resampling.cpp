@@ -61,8 +61,8 @@ struct ClippedPiece {
 std::vector<ClippedPiece> clipMeshTo(const ParametrizationQueries& rho, std::uint32_t baseFace,
                                      const ParamTriangle& tri) {
     std::vector<ClippedPiece> pieces;
-    ParamPoint lo{std::min({tri[0].u, tri[1].u, tri[2].u}), std::min({tri[0].v, tri[1].v, tri[2].v})};
-    ParamPoint hi{std::max({tri[0].u, tri[1].u, tri[2].u}), std::max({tri[0].v, tri[1].v, tri[2].v})};
+    ParamPoint lo{std::min({tri[0].x, tri[1].x, tri[2].x}), std::min({tri[0].y, tri[1].y, tri[2].y})};
+    ParamPoint hi{std::max({tri[0].x, tri[1].x, tri[2].x}), std::max({tri[0].y, tri[1].y, tri[2].y})};
     const ParamTriangleGrid& grid = rho.gridOfBaseFace(baseFace);
     const std::vector<FaceId>& faces = rho.facesOfBaseFace(baseFace);
     for (std::uint32_t i : grid.candidatesInBox(lo, hi)) {
