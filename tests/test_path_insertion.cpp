@@ -1,5 +1,6 @@
 // Cutting planar lines into a disk patch (§5.2's refinement of M along the Delaunay paths)
 // and the per-face retriangulation under it.
+#include "codec/encode/remesh/paths/CutParts.h"
 #include "codec/encode/remesh/paths/FaceRetriangulation.h"
 #include "codec/encode/remesh/paths/PathInsertion.h"
 #include "support/Shapes.h"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 using namespace mrmesh;
 
@@ -160,4 +162,25 @@ TEST_CASE("linesLeavingTheDomainAreRefused") {
     std::vector<Vec2> uv = planarUv(patch);
     std::vector<PlanarLine> lines{{{0.5, 0.5}, {1.5, 0.5}}};
     CHECK_FALSE(insertPlanarLines(patch, uv, lines).ok());
+}
+
+TEST_CASE("facePartsApartFromSplitsAGridAlongACutAndNumbersPartsByTheirLowestFace") {
+    // A 4 x 4 grid (vertex (i, j) is j * 5 + i) cut along the vertical line x = 2.
+    const TriangleMesh grid = test::grid(4, 4);
+    std::unordered_set<std::uint64_t> cut;
+    for (VertexId j = 0; j < 4; ++j) cut.insert(undirectedEdgeKey(j * 5 + 2, (j + 1) * 5 + 2));
+    const FaceParts parts = facePartsApartFrom(grid.triangles, cut);
+    CHECK(parts.count == 2);
+    REQUIRE(parts.partOfFace.size() == grid.triangles.size());
+    for (FaceId f = 0; f < grid.triangles.size(); ++f) {
+        double x = 0;
+        for (VertexId v : grid.triangles[f]) x += grid.positions[v].x / 3;
+        CHECK(parts.partOfFace[f] == (x < 0.5 ? 0u : 1u)); // face 0 is at the left
+    }
+    // Without the cut, one part; with every edge cut, one part per face.
+    CHECK(facePartsApartFrom(grid.triangles, {}).count == 1);
+    std::unordered_set<std::uint64_t> all;
+    for (const Triangle& t : grid.triangles)
+        for (int k = 0; k < 3; ++k) all.insert(undirectedEdgeKey(t[k], t[(k + 1) % 3]));
+    CHECK(facePartsApartFrom(grid.triangles, all).count == grid.triangles.size());
 }

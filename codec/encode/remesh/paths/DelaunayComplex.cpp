@@ -3,6 +3,7 @@
 
 #include "codec/encode/remesh/maps/BoundaryChords.h"
 #include "codec/encode/remesh/maps/PolygonBoundary.h"
+#include "codec/encode/remesh/paths/CutParts.h"
 #include "codec/encode/remesh/paths/FaceRetriangulation.h"
 #include "mesh/Error.h"
 
@@ -15,11 +16,6 @@
 namespace mrmesh {
 
 namespace {
-
-std::uint64_t edgeKey(VertexId a, VertexId b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t(a) << 32) | b;
-}
 
 // Area centroid of a convex polygon (the paper's "centroid of P_i").
 Vec2 polygonCentroid(const std::vector<Vec2>& p) {
@@ -297,7 +293,7 @@ DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const Half
             e.path = a;
             e.path.insert(e.path.end(), b.rbegin() + 1, b.rend());
         }
-        if (!edgeOfTiles.emplace(edgeKey(e.from, e.to), std::uint32_t(dc.edges.size())).second)
+        if (!edgeOfTiles.emplace(undirectedEdgeKey(e.from, e.to), std::uint32_t(dc.edges.size())).second)
             throwMeshError("two cuts join tiles " + std::to_string(e.from) + " and " + std::to_string(e.to));
         dc.edges.push_back(std::move(e));
     }
@@ -312,7 +308,7 @@ DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const Half
     for (std::uint32_t f = 0; f < faceCount; ++f)
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = dc.faces[f][k], b = dc.faces[f][(k + 1) % 3];
-            auto it = edgeOfTiles.find(edgeKey(a, b));
+            auto it = edgeOfTiles.find(undirectedEdgeKey(a, b));
             if (it == edgeOfTiles.end())
                 throwMeshError("base face " + std::to_string(f) + " has no cut between tiles " +
                                std::to_string(a) + " and " + std::to_string(b));
@@ -334,28 +330,10 @@ DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const Half
     std::unordered_set<std::uint64_t> pathEdges;
     for (const DelaunayEdge& e : dc.edges)
         for (std::size_t i = 0; i + 1 < e.path.size(); ++i)
-            pathEdges.insert(edgeKey(e.path[i], e.path[i + 1]));
-    std::vector<std::uint32_t> region(w.triangles.size(), kInvalidId);
-    std::uint32_t regionCount = 0;
-    for (FaceId seed = 0; seed < w.triangles.size(); ++seed) {
-        if (region[seed] != kInvalidId) continue;
-        std::vector<FaceId> stack{seed};
-        region[seed] = regionCount;
-        while (!stack.empty()) {
-            FaceId f = stack.back();
-            stack.pop_back();
-            for (int k = 0; k < 3; ++k) {
-                HalfedgeId h = HalfedgeMesh::faceHalfedge(f, k), o = hw.opposite(h);
-                if (o == kInvalidId || pathEdges.count(edgeKey(hw.from(h), hw.to(h)))) continue;
-                FaceId g = HalfedgeMesh::face(o);
-                if (region[g] == kInvalidId) {
-                    region[g] = regionCount;
-                    stack.push_back(g);
-                }
-            }
-        }
-        ++regionCount;
-    }
+            pathEdges.insert(undirectedEdgeKey(e.path[i], e.path[i + 1]));
+    const FaceParts parts = facePartsApartFrom(w.triangles, pathEdges);
+    const std::vector<std::uint32_t>& region = parts.partOfFace;
+    const std::uint32_t regionCount = parts.count;
     if (regionCount != faceCount)
         throwMeshError("the Delaunay paths cut M into " + std::to_string(regionCount) +
                        " regions instead of " + std::to_string(faceCount));

@@ -1,6 +1,7 @@
 // Lines of a harmonic map's plane cut into the surface as chains of edges (Eck et al. §5.2).
 #include "codec/encode/remesh/paths/PathInsertion.h"
 
+#include "codec/encode/remesh/paths/CutParts.h"
 #include "codec/encode/remesh/paths/FaceRetriangulation.h"
 #include "codec/encode/remesh/paths/SegmentTracer.h"
 
@@ -14,11 +15,6 @@
 namespace mrmesh {
 
 namespace {
-
-std::uint64_t edgeKey(VertexId a, VertexId b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t(a) << 32) | b;
-}
 
 // A point of a path before it has a vertex id: an existing vertex, a point on the edge a < b
 // at parameter t from a, or a point inside face f.
@@ -67,7 +63,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
     edgeFaces.reserve(tris.size() * 2);
     for (FaceId f = 0; f < tris.size(); ++f)
         for (int k = 0; k < 3; ++k) {
-            auto [it, added] = edgeFaces.try_emplace(edgeKey(tris[f][k], tris[f][(k + 1) % 3]),
+            auto [it, added] = edgeFaces.try_emplace(undirectedEdgeKey(tris[f][k], tris[f][(k + 1) % 3]),
                                                      std::array<FaceId, 2>{f, kInvalidId});
             if (!added) it->second[1] = f;
         }
@@ -131,7 +127,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             start = vertexFaces[previous.v];
             break;
         case RawPoint::Kind::Edge:
-            for (FaceId f : edgeFaces.at(edgeKey(previous.a, previous.b)))
+            for (FaceId f : edgeFaces.at(undirectedEdgeKey(previous.a, previous.b)))
                 if (f != kInvalidId) start.push_back(f);
             break;
         default:
@@ -149,7 +145,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             std::vector<FaceId> next;
             for (FaceId f : frontier)
                 for (int k = 0; k < 3 && reached == kInvalidId; ++k) {
-                    const std::uint64_t key = edgeKey(tris[f][k], tris[f][(k + 1) % 3]);
+                    const std::uint64_t key = undirectedEdgeKey(tris[f][k], tris[f][(k + 1) % 3]);
                     const std::array<FaceId, 2>& ef = edgeFaces.at(key);
                     const FaceId g = ef[0] == f ? ef[1] : ef[0];
                     if (g == kInvalidId || cameFrom.count(g)) continue;
@@ -237,7 +233,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
     for (const auto& pts : raw)
         for (const RawPoint& p : pts)
             if (p.kind == RawPoint::Kind::Edge) {
-                auto [it, added] = edgeRange.try_emplace(edgeKey(p.a, p.b), std::pair{p.t, p.t});
+                auto [it, added] = edgeRange.try_emplace(undirectedEdgeKey(p.a, p.b), std::pair{p.t, p.t});
                 if (!added) {
                     it->second.first = std::min(it->second.first, p.t);
                     it->second.second = std::max(it->second.second, p.t);
@@ -247,7 +243,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
         std::vector<RawPoint> kept;
         for (RawPoint p : raw[l]) {
             if (p.kind == RawPoint::Kind::Edge) {
-                const auto& range = edgeRange.at(edgeKey(p.a, p.b));
+                const auto& range = edgeRange.at(undirectedEdgeKey(p.a, p.b));
                 VertexId c = kInvalidId;
                 if (p.t < snap && p.t == range.first)
                     c = p.a;
@@ -290,7 +286,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
         case RawPoint::Kind::Vertex:
             return p.v;
         case RawPoint::Kind::Edge: {
-            auto& list = edgePoints[edgeKey(p.a, p.b)];
+            auto& list = edgePoints[undirectedEdgeKey(p.a, p.b)];
             for (const auto& [t, id] : list)
                 if (t == p.t) return kInvalidId; // two lines through one point of an edge
             VertexId id = VertexId(out.positions.size());
@@ -330,7 +326,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
         case RawPoint::Kind::Vertex:
             return vertexFaces[p.v];
         case RawPoint::Kind::Edge: {
-            const auto& ef = edgeFaces.at(edgeKey(p.a, p.b));
+            const auto& ef = edgeFaces.at(undirectedEdgeKey(p.a, p.b));
             std::vector<FaceId> r{ef[0]};
             if (ef[1] != kInvalidId) r.push_back(ef[1]);
             return r;
@@ -358,7 +354,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
             };
             if (onEdgeOf(p, q) || onEdgeOf(q, p)) continue; // along an edge: checked with the result
             if (p.kind == RawPoint::Kind::Vertex && q.kind == RawPoint::Kind::Vertex &&
-                edgeFaces.count(edgeKey(p.v, q.v)))
+                edgeFaces.count(undirectedEdgeKey(p.v, q.v)))
                 continue;
             std::vector<FaceId> fp = facesOf(p), fq = facesOf(q), common;
             std::sort(fp.begin(), fp.end());
@@ -377,7 +373,7 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
         const Triangle& t = tris[f];
         std::vector<FramePoint> points;
         for (int k = 0; k < 3; ++k) {
-            auto it = edgePoints.find(edgeKey(t[k], t[(k + 1) % 3]));
+            auto it = edgePoints.find(undirectedEdgeKey(t[k], t[(k + 1) % 3]));
             if (it == edgePoints.end()) continue;
             for (const auto& [tp, id] : it->second) {
                 const double s = t[k] < t[(k + 1) % 3] ? tp : 1 - tp;
@@ -407,10 +403,10 @@ PathInsertion insertPlanarLines(const DiskPatch& patch, const std::vector<Vec2>&
     std::unordered_set<std::uint64_t> edges;
     edges.reserve(out.triangles.size() * 2);
     for (const Triangle& t : out.triangles)
-        for (int k = 0; k < 3; ++k) edges.insert(edgeKey(t[k], t[(k + 1) % 3]));
+        for (int k = 0; k < 3; ++k) edges.insert(undirectedEdgeKey(t[k], t[(k + 1) % 3]));
     for (std::size_t l = 0; l < out.paths.size(); ++l)
         for (std::size_t i = 0; i + 1 < out.paths[l].size(); ++i)
-            if (!edges.count(edgeKey(out.paths[l][i], out.paths[l][i + 1]))) {
+            if (!edges.count(undirectedEdgeKey(out.paths[l][i], out.paths[l][i + 1]))) {
                 out.problem = "line " + std::to_string(l) + " is not a chain of edges after refinement";
                 return out;
             }

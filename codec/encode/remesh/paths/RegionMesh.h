@@ -26,13 +26,8 @@ struct RegionMesh {
     void rebuildLabelLists(std::uint32_t labelCount);
 };
 
-struct RegionPatch {
-    DiskPatch patch;
-    std::vector<VertexId> globalVertex; // patch vertex -> mesh vertex
-    std::vector<FaceId> globalFace;     // patch face -> mesh face
-    std::string problem;                // why the faces are not a disk; empty on success
-    bool ok() const { return problem.empty(); }
-};
+// The faces cut out as a disk, with the mesh ids of its vertices and faces.
+using RegionPatch = DiskPatchExtraction;
 
 // The faces (distinct face ids of `mesh`) as a disk patch, with adjacency built from these
 // faces alone: O(faces), independent of the mesh size.

@@ -3,6 +3,7 @@
 
 #include "codec/encode/remesh/maps/BoundaryChords.h"
 #include "codec/encode/remesh/maps/PolygonBoundary.h"
+#include "codec/encode/remesh/paths/CutParts.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -12,11 +13,6 @@
 namespace mrmesh {
 
 namespace {
-
-std::uint64_t edgeKey(VertexId a, VertexId b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t(a) << 32) | b;
-}
 
 // The vertex of base face f that is not on edge {a, b}.
 std::uint32_t thirdVertex(const Triangle& f, std::uint32_t a, std::uint32_t b) {
@@ -71,32 +67,10 @@ std::string straightenEdge(DelaunayComplex& dc, std::uint32_t edgeIndex, const S
     // The new path splits the quadrilateral in two; T_a is the part at baseA.
     const std::vector<VertexId>& path = ins.paths[0];
     std::unordered_set<std::uint64_t> cut;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) cut.insert(edgeKey(path[i], path[i + 1]));
-    std::unordered_map<std::uint64_t, std::vector<FaceId>> edgeFaces;
-    for (FaceId f = 0; f < ins.triangles.size(); ++f)
-        for (int k = 0; k < 3; ++k)
-            edgeFaces[edgeKey(ins.triangles[f][k], ins.triangles[f][(k + 1) % 3])].push_back(f);
-    std::vector<std::uint32_t> part(ins.triangles.size(), kInvalidId);
-    std::uint32_t parts = 0;
-    for (FaceId seed = 0; seed < ins.triangles.size(); ++seed) {
-        if (part[seed] != kInvalidId) continue;
-        std::vector<FaceId> stack{seed};
-        part[seed] = parts;
-        while (!stack.empty()) {
-            FaceId f = stack.back();
-            stack.pop_back();
-            for (int k = 0; k < 3; ++k) {
-                std::uint64_t key = edgeKey(ins.triangles[f][k], ins.triangles[f][(k + 1) % 3]);
-                if (cut.count(key)) continue;
-                for (FaceId g : edgeFaces[key])
-                    if (part[g] == kInvalidId) {
-                        part[g] = parts;
-                        stack.push_back(g);
-                    }
-            }
-        }
-        ++parts;
-    }
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) cut.insert(undirectedEdgeKey(path[i], path[i + 1]));
+    const FaceParts cutParts = facePartsApartFrom(ins.triangles, cut);
+    const std::vector<std::uint32_t>& part = cutParts.partOfFace;
+    const std::uint32_t parts = cutParts.count;
     if (parts != 2) return "the new path cuts the quadrilateral into " + std::to_string(parts) + " parts";
     std::uint32_t partA = kInvalidId;
     for (FaceId f = 0; f < ins.triangles.size() && partA == kInvalidId; ++f)
