@@ -90,6 +90,14 @@ TriangleMesh decodeDracoMesh(std::span<const std::uint8_t> bytes, const std::str
 }
 
 ImportedMesh readDrc(std::span<const std::uint8_t> bytes, const std::string& name) {
+    // A .drc point cloud is a well-formed file with no triangles: exit 1 (read, but cannot be
+    // processed), as a PLY of points only. Inside a glTF triangle primitive it stays a parse
+    // error of that file (decodeDracoMesh).
+    draco::DecoderBuffer buffer;
+    buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
+    if (type.ok() && type.value() == draco::POINT_CLOUD)
+        throwMeshError(name + ": is a Draco point cloud, not a mesh (no triangles)");
     ImportedMesh result;
     result.format = "drc";
     result.mesh = decodeDracoMesh(bytes, name, -1);

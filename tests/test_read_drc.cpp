@@ -88,7 +88,7 @@ TEST_CASE("drcReaderRefusesPointCloud") {
         readDrc(bytes, path);
         FAIL("a point cloud must be refused");
     } catch (const Error& e) {
-        CHECK(e.kind() == ErrorKind::Parse);
+        CHECK(e.kind() == ErrorKind::Mesh); // read, but no triangles: as a PLY of points only
         CHECK(std::string(e.what()).find("point cloud") != std::string::npos);
         CHECK(std::string(e.what()).find(path) != std::string::npos);
     }

@@ -170,10 +170,10 @@ TEST_CASE("checkAgreesWithReadmeOnGltfAndDracoFiles") {
     for (const Expected& e : rows) verify(e);
 }
 
-TEST_CASE("checkRefusesDracoPointCloudAsParseError") {
+TEST_CASE("checkRefusesDracoPointCloudWithExitOneAsAPlyOfPointsOnly") {
     std::string path = requireSharedMesh("drc_point_cloud_no_qp.drc");
     if (path.empty()) return;
     CliResult r = runCli({"check", path});
-    CHECK(r.exitCode == 2);
+    CHECK(r.exitCode == 1);
     CHECK(r.err.find("point cloud") != std::string::npos);
 }
