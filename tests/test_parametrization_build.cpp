@@ -3,6 +3,7 @@
 #include "codec/encode/remesh/BuildParametrization.h"
 #include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
 #include "codec/encode/remesh/parametrization/RegionParametrization.h"
+#include "codec/encode/remesh/paths/StraightenEdges.h"
 #include "codec/encode/remesh/tiles/MidpointSubdivision.h"
 #include "codec/encode/remesh/tiles/RefinedTiling.h"
 #include "support/BaseComplexChecks.h"
@@ -117,4 +118,37 @@ TEST_CASE("regionMapsSolvedSideBySideEqualTheSerialOnes") {
     std::size_t differing = 0;
     for (std::size_t i = 0; i < params.size(); ++i) differing += !(p.cornerParams[i] == params[i]);
     CHECK(differing == 0);
+}
+
+TEST_CASE("straighteningComputedAheadEqualsTheSerialOne") {
+    // straightenDelaunayEdges computes later edges on a helper thread while it commits earlier
+    // ones; commits stay in edge order, so M', the paths and the counts must be the serial ones.
+    const TriangleMesh m = test::torus(128, 48);
+    const RefinedTiling tiling = tileWithRefinement(m);
+    REQUIRE_FALSE(tiling.useOriginalAsBase);
+    const HalfedgeMesh he(tiling.mesh);
+    DelaunayComplex ahead = buildInitialDelaunayComplex(tiling.mesh, he, tiling.tiling, DelaunayOptions{});
+    DelaunayComplex serial = ahead;
+    StraightenOptions serialOptions;
+    serialOptions.computeAhead = false;
+    const StraightenStats a = straightenDelaunayEdges(ahead, StraightenOptions{});
+    const StraightenStats s = straightenDelaunayEdges(serial, serialOptions);
+    MESSAGE(ahead.edges.size() << " base edges, " << a.straightened << " straightened, " << a.skipped
+                               << " skipped");
+    CHECK(a.straightened > 32); // enough for the helper
+    CHECK(a.straightened == s.straightened);
+    CHECK(a.skipped == s.skipped);
+    CHECK(a.harmonicMaps == s.harmonicMaps);
+    CHECK(a.chordsSplit == s.chordsSplit);
+    CHECK(a.snappedCrossings == s.snappedCrossings);
+    CHECK(a.skipReasons == s.skipReasons);
+    REQUIRE(ahead.mesh.triangles == serial.mesh.triangles);
+    CHECK(ahead.mesh.label == serial.mesh.label);
+    REQUIRE(ahead.mesh.positions.size() == serial.mesh.positions.size());
+    std::size_t differing = 0;
+    for (std::size_t v = 0; v < ahead.mesh.positions.size(); ++v)
+        differing += !(ahead.mesh.positions[v] == serial.mesh.positions[v]);
+    CHECK(differing == 0);
+    REQUIRE(ahead.edges.size() == serial.edges.size());
+    for (std::size_t e = 0; e < ahead.edges.size(); ++e) CHECK(ahead.edges[e].path == serial.edges[e].path);
 }

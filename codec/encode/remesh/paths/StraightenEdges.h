@@ -7,9 +7,10 @@
 // regions. The quadrilateral's boundary (the other four paths) is never touched.
 //
 // Order: base edges by increasing index (cut order), one pass; each step sees the edges
-// straightened before it. Deterministic. An edge whose quadrilateral is not a disk, whose map
-// does not embed, or whose new path does not split the quadrilateral into two proper regions
-// keeps its old path (counted in `skipped`, with the first reasons kept).
+// straightened before it. Deterministic, and the same with or without computeAhead. An edge
+// whose quadrilateral is not a disk, whose map does not embed, or whose new path does not
+// split the quadrilateral into two proper regions keeps its old path (counted in `skipped`, with the first
+// reasons kept).
 #pragma once
 
 #include "codec/encode/remesh/paths/DelaunayComplex.h"
@@ -24,6 +25,9 @@ struct StraightenOptions {
     PathInsertionOptions paths;
     HarmonicMapOptions harmonic;
     std::uint32_t passes = 1; // the paper straightens every edge once
+    // A helper thread computes the maps and cuts of edges whose regions no pending edge
+    // changes, while the caller's thread commits in edge order: the serial result, faster.
+    bool computeAhead = true;
 };
 
 struct StraightenStats {
