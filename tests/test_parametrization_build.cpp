@@ -90,15 +90,24 @@ TEST_CASE("coarseShapesGetABaseComplexOrTheTrivialParametrization") {
     }
 }
 
-TEST_CASE("regionMapsSolvedSideBySideEqualTheSerialOnes") {
-    // parametrizeRegions solves the charts on both cores and writes them back in region order;
-    // the result must be the serial one, bit for bit, chord splits included.
-    // 12k faces: enough for two workers.
+namespace {
+
+// The initial Delaunay complex of a 12k-face torus: enough regions and edges for two workers.
+DelaunayComplex initialComplexOfATorus() {
     const TriangleMesh m = test::torus(128, 48);
     const RefinedTiling tiling = tileWithRefinement(m);
     REQUIRE_FALSE(tiling.useOriginalAsBase);
     const HalfedgeMesh he(tiling.mesh);
-    DelaunayComplex dc = buildInitialDelaunayComplex(tiling.mesh, he, tiling.tiling, DelaunayOptions{});
+    return buildInitialDelaunayComplex(tiling.mesh, he, tiling.tiling, DelaunayOptions{});
+}
+
+} // namespace
+
+TEST_CASE("regionMapsSolvedSideBySideEqualTheSerialOnes") {
+    // parametrizeRegions solves the charts on both cores and writes them back in region order;
+    // the result must be the serial one, bit for bit, chord splits included.
+    // 12k faces: enough for two workers.
+    DelaunayComplex dc = initialComplexOfATorus();
     DelaunayComplex serial = dc;
     RegionParametrizationStats parallelStats, serialStats;
     const Parametrization p = parametrizeRegions(std::move(dc), HarmonicMapOptions{}, parallelStats);
@@ -123,11 +132,7 @@ TEST_CASE("regionMapsSolvedSideBySideEqualTheSerialOnes") {
 TEST_CASE("straighteningComputedAheadEqualsTheSerialOne") {
     // straightenDelaunayEdges computes later edges on a helper thread while it commits earlier
     // ones; commits stay in edge order, so M', the paths and the counts must be the serial ones.
-    const TriangleMesh m = test::torus(128, 48);
-    const RefinedTiling tiling = tileWithRefinement(m);
-    REQUIRE_FALSE(tiling.useOriginalAsBase);
-    const HalfedgeMesh he(tiling.mesh);
-    DelaunayComplex ahead = buildInitialDelaunayComplex(tiling.mesh, he, tiling.tiling, DelaunayOptions{});
+    DelaunayComplex ahead = initialComplexOfATorus();
     DelaunayComplex serial = ahead;
     StraightenOptions serialOptions;
     serialOptions.computeAhead = false;

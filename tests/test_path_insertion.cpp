@@ -3,6 +3,7 @@
 #include "codec/encode/remesh/paths/CutParts.h"
 #include "codec/encode/remesh/paths/FaceRetriangulation.h"
 #include "codec/encode/remesh/paths/PathInsertion.h"
+#include "mesh/HalfedgeMesh.h"
 #include "support/Shapes.h"
 
 #include <doctest/doctest.h>
@@ -177,6 +178,10 @@ TEST_CASE("facePartsApartFromSplitsAGridAlongACutAndNumbersPartsByTheirLowestFac
         for (VertexId v : grid.triangles[f]) x += grid.positions[v].x / 3;
         CHECK(parts.partOfFace[f] == (x < 0.5 ? 0u : 1u)); // face 0 is at the left
     }
+    // The halfedge form answers the same.
+    const FaceParts viaHalfedges = facePartsApartFrom(HalfedgeMesh(grid), cut);
+    CHECK(viaHalfedges.count == parts.count);
+    CHECK(viaHalfedges.partOfFace == parts.partOfFace);
     // Without the cut, one part; with every edge cut, one part per face.
     CHECK(facePartsApartFrom(grid.triangles, {}).count == 1);
     std::unordered_set<std::uint64_t> all;

@@ -5,10 +5,37 @@
 
 namespace mrmesh {
 
+namespace {
+
+// Flood fill in face order; forEachJoined(f, visit) calls visit(g) for the faces joined to f.
+template <class ForEachJoined> FaceParts floodParts(std::size_t faceCount, ForEachJoined&& forEachJoined) {
+    FaceParts out;
+    out.partOfFace.assign(faceCount, kInvalidId);
+    std::vector<FaceId> stack;
+    for (FaceId seed = 0; seed < faceCount; ++seed) {
+        if (out.partOfFace[seed] != kInvalidId) continue;
+        out.partOfFace[seed] = out.count;
+        stack.push_back(seed);
+        while (!stack.empty()) {
+            const FaceId f = stack.back();
+            stack.pop_back();
+            forEachJoined(f, [&](FaceId g) {
+                if (out.partOfFace[g] == kInvalidId) {
+                    out.partOfFace[g] = out.count;
+                    stack.push_back(g);
+                }
+            });
+        }
+        ++out.count;
+    }
+    return out;
+}
+
+} // namespace
+
 FaceParts facePartsApartFrom(const std::vector<Triangle>& triangles,
                              const std::unordered_set<std::uint64_t>& cut) {
-    // Sides sorted by edge: faces on one edge are adjacent in the order (no hash of vectors,
-    // which on the millions of faces of M' costs more than the sort).
+    // Sides sorted by edge: the faces of one edge are adjacent in the order.
     std::vector<std::pair<std::uint64_t, FaceId>> sides;
     sides.reserve(3 * triangles.size());
     for (FaceId f = 0; f < triangles.size(); ++f)
@@ -33,25 +60,19 @@ FaceParts facePartsApartFrom(const std::vector<Triangle>& triangles,
     std::vector<std::uint32_t> fill(degree.begin(), degree.end() - 1);
     for (const auto& [f, g] : links) neighbour[fill[f]++] = g;
 
-    FaceParts out;
-    out.partOfFace.assign(triangles.size(), kInvalidId);
-    std::vector<FaceId> stack;
-    for (FaceId seed = 0; seed < triangles.size(); ++seed) {
-        if (out.partOfFace[seed] != kInvalidId) continue;
-        out.partOfFace[seed] = out.count;
-        stack.push_back(seed);
-        while (!stack.empty()) {
-            const FaceId f = stack.back();
-            stack.pop_back();
-            for (std::uint32_t k = degree[f]; k < degree[f + 1]; ++k)
-                if (out.partOfFace[neighbour[k]] == kInvalidId) {
-                    out.partOfFace[neighbour[k]] = out.count;
-                    stack.push_back(neighbour[k]);
-                }
+    return floodParts(triangles.size(), [&](FaceId f, auto&& visit) {
+        for (std::uint32_t k = degree[f]; k < degree[f + 1]; ++k) visit(neighbour[k]);
+    });
+}
+
+FaceParts facePartsApartFrom(const HalfedgeMesh& mesh, const std::unordered_set<std::uint64_t>& cut) {
+    return floodParts(mesh.faceCount(), [&](FaceId f, auto&& visit) {
+        for (int k = 0; k < 3; ++k) {
+            const HalfedgeId h = HalfedgeMesh::faceHalfedge(f, k), o = mesh.opposite(h);
+            if (o != kInvalidId && !cut.count(undirectedEdgeKey(mesh.from(h), mesh.to(h))))
+                visit(HalfedgeMesh::face(o));
         }
-        ++out.count;
-    }
-    return out;
+    });
 }
 
 } // namespace mrmesh

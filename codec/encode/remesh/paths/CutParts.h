@@ -3,6 +3,7 @@
 // edge splits.
 #pragma once
 
+#include "mesh/HalfedgeMesh.h"
 #include "mesh/TriangleMesh.h"
 
 #include <cstdint>
@@ -27,5 +28,7 @@ struct FaceParts {
 // numbered in the order of their lowest face, so the numbering depends only on the faces.
 FaceParts facePartsApartFrom(const std::vector<Triangle>& triangles,
                              const std::unordered_set<std::uint64_t>& cut);
+// The same over a halfedge structure the caller already has (M' in §5.2): no adjacency built.
+FaceParts facePartsApartFrom(const HalfedgeMesh& mesh, const std::unordered_set<std::uint64_t>& cut);
 
 } // namespace mrmesh

@@ -331,7 +331,7 @@ DelaunayComplex buildInitialDelaunayComplex(const TriangleMesh& mesh, const Half
     for (const DelaunayEdge& e : dc.edges)
         for (std::size_t i = 0; i + 1 < e.path.size(); ++i)
             pathEdges.insert(undirectedEdgeKey(e.path[i], e.path[i + 1]));
-    const FaceParts parts = facePartsApartFrom(w.triangles, pathEdges);
+    const FaceParts parts = facePartsApartFrom(hw, pathEdges);
     const std::vector<std::uint32_t>& region = parts.partOfFace;
     const std::uint32_t regionCount = parts.count;
     if (regionCount != faceCount)

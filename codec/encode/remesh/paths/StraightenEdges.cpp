@@ -47,7 +47,7 @@ struct Straightening {
     std::exception_ptr error;   // rethrown where the serial loop would have thrown it
 };
 
-// Reads dc.mesh only while `readLock` is held (a commit may be appending to it).
+// Reads dc.mesh only while holding meshLock shared (a commit may be appending to it).
 Straightening computeStraightening(const DelaunayComplex& dc, std::uint32_t edgeIndex,
                                    const StraightenOptions& options, std::shared_mutex& meshLock) {
     Straightening out;
