@@ -12,6 +12,8 @@ void checkEncoderOptions(const EncoderOptions& o, const OptionNames& names) {
     if (o.featureAngleDegrees != 0 && !(o.featureAngleDegrees > 0 && o.featureAngleDegrees < 180))
         throw Error(ErrorKind::Usage,
                     names.featureAngle + " must be 0 (off) or a number of degrees in (0, 180)");
+    if (o.creaseAngleDegrees != 0 && !(o.creaseAngleDegrees > 0 && o.creaseAngleDegrees < 180))
+        throw Error(ErrorKind::Usage, "the crease angle must be 0 (off) or a number of degrees in (0, 180)");
 }
 
 void announceStage(const EncoderOptions& options, const std::string& stage) {
@@ -44,6 +46,7 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
         o.wavelet == Wavelet::Lazy ? format::Wavelet::Lazy : format::Wavelet::Lifted;
     options.remesh.maxLevel = o.maxLevel;
     options.remesh.refinement.featureAngle = featureAngleRadians(o.featureAngleDegrees);
+    options.remesh.base.creaseAngle = featureAngleRadians(o.creaseAngleDegrees);
     options.remesh.resampling.strategy = samplingStrategy(o.sampling);
     options.remesh.epsilon1 = o.eps1.absolute(input.diagonal);
     options.compression.epsilon2 = o.eps2.absolute(input.diagonal);
@@ -82,6 +85,8 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     s.checkpoints = checkpointRows(r.file.checkpoints);
     s.trivialBase = r.remesh.base.stats.usedTrivial;
     s.fallbackReason = r.remesh.base.stats.fallbackReason;
+    s.creasesAligned = r.remesh.base.stats.creasesAligned;
+    s.creaseFallbackReason = r.remesh.base.stats.creaseFallbackReason;
     s.errorPerLevel = r.remesh.errorPerLevel;
     if (r.remesh.refinement.used) {
         s.refinementRounds = r.remesh.refinement.rounds;

@@ -28,6 +28,7 @@ struct EncodeCommandOptions {
     std::string sampling = "hybrid";
     int maxLevel = 7;
     std::string featureAngle = "off";
+    std::string creaseAngle = "off";
     std::string statsPath;
 };
 
@@ -39,6 +40,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     options.wavelet = parseWavelet(o.wavelet, "--wavelet");
     options.maxLevel = o.maxLevel;
     options.featureAngleDegrees = parseFeatureAngle(o.featureAngle, names.featureAngle);
+    options.creaseAngleDegrees = parseFeatureAngle(o.creaseAngle, "--crease-angle");
     options.sampling = parseSampling(o.sampling, "--sampling");
     checkEncoderOptions(options, names);
 
@@ -96,6 +98,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
+    cmd->add_option("--crease-angle", o->creaseAngle, kCreaseAngleHelp)->default_str("off");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->callback([o, &ctx] { ctx.exitCode = runEncode(*o, ctx); });
 }

@@ -10,4 +10,10 @@ inline constexpr const char* kFeatureAngleHelp =
     "Dihedral/turning angle in degrees above which a vertex is a sharp corner that the base complex "
     "may get a vertex at when refined where the error is; 'off' (the default) disables";
 
+// --crease-angle (codec/encode/remesh/creases/): experimental, off by default.
+inline constexpr const char* kCreaseAngleHelp =
+    "Experimental: dihedral angle in degrees above which the mesh is cut open along its creases "
+    "before tiling and glued back, so that base edges run along every crease; when that fails, "
+    "the mesh is remeshed uncut. 'off' (the default) disables";
+
 } // namespace mrmesh::cli

@@ -28,6 +28,7 @@ struct RemeshCommandOptions {
     std::string sampling = "hybrid";
     int maxLevel = 7;
     std::string featureAngle = "off";
+    std::string creaseAngle = "off";
     std::string statsPath, debugDir;
 };
 
@@ -52,6 +53,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     options.maxLevel = o.maxLevel;
     options.refinement.featureAngle =
         featureAngleRadians(parseFeatureAngle(o.featureAngle, "--feature-angle"));
+    options.base.creaseAngle = featureAngleRadians(parseFeatureAngle(o.creaseAngle, "--crease-angle"));
 
     Progress progress(ctx.quiet);
     EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
@@ -92,6 +94,18 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
         j["weight_fallbacks"] = bs.weightFallbacks;
         j["used_trivial_base"] = bs.usedTrivial;
         if (bs.usedTrivial) j["fallback_reason"] = bs.fallbackReason;
+        if (options.base.creaseAngle > 0) {
+            j["creases"] = {{"aligned", bs.creasesAligned},
+                            {"edges", bs.creaseEdges},
+                            {"edges_pruned", bs.creaseEdgesPruned},
+                            {"corners", bs.creaseCorners},
+                            {"sheets", bs.creaseSheets},
+                            {"trivial_sheets", bs.creaseTrivialSheets},
+                            {"polygon_sheets", bs.creasePolygonSheets},
+                            {"points_copied", bs.creasePointsInserted},
+                            {"base_vertices_added", bs.creaseBaseVerticesAdded}};
+            if (!bs.creasesAligned) j["creases"]["fallback_reason"] = bs.creaseFallbackReason;
+        }
         if (r.refinement.used) {
             const RemeshRefinementReport& rr = r.refinement;
             j["refinement"] = {{"target_level", rr.targetLevel},
@@ -145,6 +159,7 @@ void addRemeshCommand(CLI::App& app, Context& ctx) {
         ->default_str("hybrid");
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
+    cmd->add_option("--crease-angle", o->creaseAngle, kCreaseAngleHelp)->default_str("off");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");
     cmd->callback([o, &ctx] { ctx.exitCode = runRemesh(*o, ctx); });

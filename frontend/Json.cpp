@@ -90,6 +90,10 @@ nlohmann::json encodeStatsJson(const EncoderStats& s) {
     j["used_trivial_base"] = s.trivialBase;
     if (s.trivialBase) j["fallback_reason"] = s.fallbackReason;
     j["error_per_level"] = s.errorPerLevel;
+    if (s.creasesAligned || !s.creaseFallbackReason.empty()) {
+        j["creases"] = {{"aligned", s.creasesAligned}};
+        if (!s.creasesAligned) j["creases"]["fallback_reason"] = s.creaseFallbackReason;
+    }
     if (s.refinementRounds > 0)
         j["refinement"] = {{"rounds", s.refinementRounds}, {"base_faces_before", s.tiledBaseFaces}};
     j["seconds"] = s.seconds;

@@ -53,7 +53,10 @@ struct EncoderOptions {
     Sampling sampling = Sampling::Hybrid;
     int maxLevel = 7;               // highest subdivision level J to try, 0 ≤ maxLevel ≤ 12
     double featureAngleDegrees = 0; // 0: off; else in (0, 180): sharp corners may become base vertices
-    std::string name;               // stored in the file's `name` chunk ("" stores none)
+    // Experimental. 0: off; else in (0, 180): M is cut open along the creases sharper than this,
+    // tiled and glued back, so that base edges run along every crease (remesh/creases/).
+    double creaseAngleDegrees = 0;
+    std::string name; // stored in the file's `name` chunk ("" stores none)
     // Told each stage's name as it starts ("cleaning", "base complex (...)", "wavelet
     // analysis", ...), on the calling thread. Returning false cancels the encode.
     std::function<bool(const std::string& stage)> progress;
@@ -116,6 +119,9 @@ struct EncoderStats {
     // could not meet. Only inputs of at most a few hundred faces, or coarser than their tiles.
     bool trivialBase = false;
     std::string fallbackReason;
+    // [creases] with creaseAngleDegrees: whether base edges run along every crease, and why not.
+    bool creasesAligned = false;
+    std::string creaseFallbackReason;
     std::vector<double> errorPerLevel; // [error_per_level] exact L∞ of M^j, j = 0..J
     // [refinement] K⁰ refined where the error is (Remesher.h): rounds, and base faces before.
     std::uint32_t refinementRounds = 0;

@@ -1,15 +1,20 @@
 // The remeshing front end, Eck et al. §5-6 (see the header for the stages and fallbacks).
 #include "codec/encode/remesh/BuildParametrization.h"
 
+#include "codec/encode/remesh/creases/CreaseGlue.h"
+#include "codec/encode/remesh/creases/SheetPolygon.h"
+
 #include "codec/encode/remesh/parametrization/ParametrizationQueries.h"
 #include "codec/encode/remesh/parametrization/RegionParametrization.h"
 #include "mesh/Error.h"
+#include "mesh/HalfedgeMesh.h"
 #include "mesh/Topology.h"
 
 #include <algorithm>
 #include <chrono>
 #include <exception>
 #include <new>
+#include <optional>
 
 namespace mrmesh {
 
@@ -49,12 +54,203 @@ void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
                        " and " + std::to_string(m.components.size()));
 }
 
+// The sheets of the cut mesh (its components) one by one, so that a sheet the tiling cannot
+// serve, or one coarser than its tiles (a facet of a few triangles), is its own base complex
+// without the others being so; their parametrizations joined over the cut mesh's vertex ids
+// (M' vertices past them appended).
+struct SheetBuild {
+    Parametrization parametrization;
+    std::vector<std::uint32_t> tileOfFace; // per face of the cut mesh
+    std::uint32_t sheets = 0, trivialSheets = 0, polygonSheets = 0;
+};
+
+SheetBuild buildSheets(const TriangleMesh& cutMesh, const std::vector<VertexId>& corners,
+                       const BaseComplexOptions& onCut, BaseComplexStats& s) {
+    SheetBuild out;
+    Parametrization& all = out.parametrization;
+    all.mesh.positions = cutMesh.positions;
+    out.tileOfFace.assign(cutMesh.faceCount(), kInvalidId);
+    const HalfedgeMesh he(cutMesh);
+    const std::vector<std::uint32_t>& componentOfFace = he.faceComponents();
+    std::vector<std::vector<FaceId>> facesOf(he.componentCount());
+    for (FaceId f = 0; f < cutMesh.faceCount(); ++f) facesOf[componentOfFace[f]].push_back(f);
+    std::vector<VertexId> local(cutMesh.vertexCount(), kInvalidId);
+    std::vector<std::uint8_t> isCorner(cutMesh.vertexCount(), 0);
+    for (VertexId v : corners) isCorner[v] = 1;
+    SheetPolygonOptions polygonOptions;
+    polygonOptions.harmonic = onCut.harmonic;
+    std::uint32_t tileOffset = 0;
+    for (const std::vector<FaceId>& faces : facesOf) {
+        TriangleMesh sheet;
+        std::vector<VertexId> global;
+        for (FaceId f : faces) {
+            Triangle t = cutMesh.triangles[f];
+            for (VertexId& v : t) {
+                if (local[v] == kInvalidId) {
+                    local[v] = VertexId(global.size());
+                    global.push_back(v);
+                    sheet.positions.push_back(cutMesh.positions[v]);
+                }
+                v = local[v];
+            }
+            sheet.triangles.push_back(t);
+        }
+        for (VertexId v : global) local[v] = kInvalidId;
+        ++out.sheets;
+        std::vector<std::uint8_t> cornerOfSheetVertex(global.size());
+        for (VertexId v = 0; v < global.size(); ++v) cornerOfSheetVertex[v] = isCorner[global[v]];
+        std::string why;
+        std::optional<Parametrization> polygon =
+            polygonParametrization(sheet, cornerOfSheetVertex, polygonOptions, why);
+        BaseComplexBuild b;
+        if (polygon && polygon->base.faces.size() < sheet.faceCount()) {
+            b.parametrization = std::move(*polygon);
+            ++out.polygonSheets;
+            for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
+            ++tileOffset;
+        } else if (polygon) {
+            b.parametrization = trivialParametrization(sheet);
+            ++out.trivialSheets;
+            for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
+            ++tileOffset;
+        } else {
+            b = buildParametrization(sheet, onCut);
+        }
+        const BaseComplexStats& bs = b.stats;
+        out.trivialSheets += bs.usedTrivial;
+        s.tiles += bs.tiles;
+        s.refinementLevels = std::max(s.refinementLevels, bs.refinementLevels);
+        s.tilingAttempts += bs.tilingAttempts;
+        s.harmonicMaps += bs.harmonicMaps;
+        s.weightFallbacks += bs.weightFallbacks;
+        s.chordsSplit += bs.chordsSplit;
+        s.snappedCrossings += bs.snappedCrossings;
+        s.snappedMidpoints += bs.snappedMidpoints;
+        s.unsnappedRetries += bs.unsnappedRetries;
+        s.straightened += bs.straightened;
+        s.straighteningSkipped += bs.straighteningSkipped;
+        s.secondsTiling += bs.secondsTiling;
+        s.secondsInitialPaths += bs.secondsInitialPaths;
+        s.secondsStraightening += bs.secondsStraightening;
+        s.secondsParametrization += bs.secondsParametrization;
+
+        // Tiles per face of the cut mesh, for the debug stages (a trivial sheet is one tile).
+        if (polygon) {
+        } else if (bs.usedTrivial) {
+            for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
+            ++tileOffset;
+        } else {
+            const RefinedTiling& rt = b.tiling;
+            for (FaceId f = 0; f < rt.originalFace.size(); ++f)
+                out.tileOfFace[faces[rt.originalFace[f]]] = tileOffset + rt.tiling.tileOfFace[f];
+            tileOffset += rt.tiling.tileCount();
+        }
+
+        const Parametrization& p = b.parametrization;
+        std::vector<VertexId> toAll(p.mesh.vertexCount());
+        for (VertexId v = 0; v < toAll.size(); ++v) {
+            if (v < global.size()) {
+                toAll[v] = global[v];
+            } else {
+                toAll[v] = VertexId(all.mesh.positions.size());
+                all.mesh.positions.push_back(p.mesh.positions[v]);
+            }
+        }
+        const std::uint32_t baseFaceOffset = std::uint32_t(all.base.faces.size());
+        const VertexId baseVertexOffset = VertexId(all.base.vertexOnMesh.size());
+        for (const Triangle& t : p.mesh.triangles)
+            all.mesh.triangles.push_back({toAll[t[0]], toAll[t[1]], toAll[t[2]]});
+        for (std::uint32_t bf : p.baseFaceOfFace) all.baseFaceOfFace.push_back(bf + baseFaceOffset);
+        all.cornerParams.insert(all.cornerParams.end(), p.cornerParams.begin(), p.cornerParams.end());
+        for (VertexId v : p.base.vertexOnMesh) all.base.vertexOnMesh.push_back(toAll[v]);
+        for (const Triangle& t : p.base.faces)
+            all.base.faces.push_back(
+                {t[0] + baseVertexOffset, t[1] + baseVertexOffset, t[2] + baseVertexOffset});
+    }
+    return out;
+}
+
+// §5–6 on M cut along its creases, sheet by sheet, glued back; empty when there is no crease
+// to cut. Throws what the glue throws.
+std::optional<BaseComplexBuild> buildAlongCreases(const TriangleMesh& cleaned,
+                                                  const BaseComplexOptions& options, BaseComplexStats& s) {
+    const CreaseCut cut = cutAlongCreases(cleaned, options.creaseAngle);
+    s.creaseEdges = cut.creaseEdges;
+    s.creaseEdgesPruned = cut.prunedEdges;
+    s.creaseCorners = std::uint32_t(cut.corners.size());
+    if (cut.empty()) return std::nullopt;
+    BaseComplexOptions onCut = options;
+    onCut.creaseAngle = 0;
+    onCut.validate = false;
+    BaseComplexBuild b;
+    BaseComplexStats& bs = b.stats;
+    bs.creaseEdges = s.creaseEdges;
+    bs.creaseEdgesPruned = s.creaseEdgesPruned;
+    bs.creaseCorners = s.creaseCorners;
+    SheetBuild sheets = buildSheets(cut.mesh, cut.corners, onCut, bs);
+    bs.creasePolygonSheets = sheets.polygonSheets;
+    bs.creaseSheets = sheets.sheets;
+    bs.creaseTrivialSheets = sheets.trivialSheets;
+    CreaseGlueStats gs;
+    b.parametrization = glueAlongCreases(sheets.parametrization, cut, options.harmonic, gs);
+    b.tiling.mesh = cut.mesh;
+    b.tileOfFace = std::move(sheets.tileOfFace);
+    const Parametrization& p = b.parametrization;
+    b.baseMesh.triangles = p.base.faces;
+    for (VertexId v : p.base.vertexOnMesh) b.baseMesh.positions.push_back(p.mesh.positions[v]);
+    checkBaseTopology(b.baseMesh, cleaned);
+    bs.creasePointsInserted = gs.pointsInserted;
+    bs.creaseBaseVerticesAdded = gs.baseVerticesAdded;
+    bs.creasesAligned = true;
+    bs.harmonicMaps += gs.refinement.regionsRemapped;
+    bs.weightFallbacks += gs.refinement.weightFallbacks;
+    bs.chordsSplit += gs.refinement.chordsSplit;
+    bs.baseVertices = std::uint32_t(p.base.vertexOnMesh.size());
+    bs.baseFaces = std::uint32_t(p.base.faces.size());
+    const HalfedgeMesh base(b.baseMesh);
+    for (HalfedgeId h = 0; h < base.halfedgeCount(); ++h) {
+        const bool boundary = base.isBoundaryHalfedge(h);
+        bs.boundaryBaseEdges += boundary;
+        bs.baseEdges += boundary || base.opposite(h) > h;
+    }
+    return b;
+}
+
 } // namespace
 
 BaseComplexBuild buildParametrization(const TriangleMesh& cleaned, const BaseComplexOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     BaseComplexBuild out;
     BaseComplexStats& s = out.stats;
+    if (options.creaseAngle > 0) {
+        try {
+            std::optional<BaseComplexBuild> aligned = buildAlongCreases(cleaned, options, s);
+            if (aligned) {
+                out = std::move(*aligned);
+                auto t0 = std::chrono::steady_clock::now();
+                if (options.validate) validateParametrization(out.parametrization);
+                s.secondsValidation += secondsSince(t0);
+                if (options.preferInputWhenCoarser && cleaned.faceCount() <= s.baseFaces) {
+                    out = BaseComplexBuild{};
+                    s.creaseFallbackReason =
+                        "the input has no more faces than the crease-aligned base complex";
+                } else {
+                    s.meshVertices = out.parametrization.mesh.vertexCount();
+                    s.meshFaces = out.parametrization.mesh.faceCount();
+                    s.secondsTotal = secondsSince(start);
+                    return out;
+                }
+            }
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& e) {
+            const BaseComplexStats kept = s;
+            out = BaseComplexBuild{};
+            s = kept;
+            s.creasesAligned = false;
+            s.creaseFallbackReason = e.what();
+        }
+    }
     auto trivial = [&](const std::string& why) {
         if (!options.fallbackToTrivial) throwMeshError(why);
         s.usedTrivial = true;

@@ -5,7 +5,8 @@
 // Fallback chain: the tiling refines and retries as tileWithRefinement does; when no tiling
 // succeeds, or when a later stage fails on the tiling found, the result is
 // trivialParametrization(M) (K⁰ = M, the paper's fallback) and stats.usedTrivial says why.
-// Straightening skips (and counts) edges it cannot straighten.
+// Straightening skips (and counts) edges it cannot straighten. With a crease angle, all of
+// this runs on M cut open along its creases, glued back after §6 (creases/CreaseGlue.h).
 #pragma once
 
 #include "codec/encode/remesh/parametrization/Parametrization.h"
@@ -29,6 +30,11 @@ struct BaseComplexOptions {
     // Use M itself as K⁰ when it has no more faces than the tiled base complex.
     bool preferInputWhenCoarser = true;
     bool validate = true; // run validateParametrization on the result
+    // Radians; 0 turns it off. M is cut open along the creases sharper than this, the cut mesh
+    // tiled and parametrized, and the two sides glued back (creases/), so that base edges run
+    // along every crease. When a stage fails on the cut mesh, M is tiled uncut and
+    // stats.creaseFallbackReason says why.
+    double creaseAngle = 0;
 };
 
 struct BaseComplexStats {
@@ -38,6 +44,15 @@ struct BaseComplexStats {
     std::uint32_t snappedMidpoints = 0, unsnappedRetries = 0;
     std::uint32_t straightened = 0, straighteningSkipped = 0;
     std::vector<std::string> straighteningSkipReasons;
+    // Creases (BaseComplexOptions::creaseAngle): edges cut, crease chains pruned, corners, M'
+    // points copied across and base vertices added by the glue.
+    std::uint32_t creaseEdges = 0, creaseEdgesPruned = 0, creaseCorners = 0, creasePointsInserted = 0,
+                  creaseBaseVerticesAdded = 0;
+    // Sheets of the cut mesh; those that are their own K⁰; disks whose K⁰ triangulates their
+    // corner polygon (creases/SheetPolygon.h). The others are tiled.
+    std::uint32_t creaseSheets = 0, creaseTrivialSheets = 0, creasePolygonSheets = 0;
+    bool creasesAligned = false; // base edges run along every crease
+    std::string creaseFallbackReason;
     std::size_t meshVertices = 0, meshFaces = 0; // of M'
     bool usedTrivial = false;
     std::string fallbackReason;

@@ -163,8 +163,31 @@ std::vector<VertexId> sharpestCornerPerFace(const Parametrization& p,
     return out;
 }
 
+RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& options,
+                        const std::function<void(const std::string&)>& onStage);
+
+// The crease-aligned complex (BaseComplexOptions::creaseAngle) is experimental: when any later
+// stage fails on it (refinement meets its thin regions, or ε1 is out of reach), the input is
+// remeshed uncut and the stats say why.
 RemeshResult remeshInFrame(const TriangleMesh& cleaned, const RemeshOptions& options,
                            const std::function<void(const std::string&)>& onStage) {
+    if (!(options.base.creaseAngle > 0)) return remeshOnce(cleaned, options, onStage);
+    std::string why;
+    try {
+        return remeshOnce(cleaned, options, onStage);
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::Mesh) throw;
+        why = e.what();
+    }
+    RemeshOptions uncut = options;
+    uncut.base.creaseAngle = 0;
+    RemeshResult r = remeshOnce(cleaned, uncut, onStage);
+    r.base.stats.creaseFallbackReason = "the crease-aligned remesh failed: " + why;
+    return r;
+}
+
+RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& options,
+                        const std::function<void(const std::string&)>& onStage) {
     if (!(options.epsilon1 > 0) || !std::isfinite(options.epsilon1))
         throw Error(ErrorKind::Usage, "epsilon1 must be a positive length");
     if (cleaned.triangles.empty()) throwMeshError("the mesh has no faces");
