@@ -98,6 +98,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
             j["creases"] = {{"aligned", bs.creasesAligned},
                             {"edges", bs.creaseEdges},
                             {"edges_pruned", bs.creaseEdgesPruned},
+                            {"seam_edges", bs.creaseSeamEdges},
                             {"corners", bs.creaseCorners},
                             {"sheets", bs.creaseSheets},
                             {"trivial_sheets", bs.creaseTrivialSheets},

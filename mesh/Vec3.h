@@ -58,6 +58,13 @@ constexpr double squaredNorm(const Vec3& v) {
 inline double distance(const Vec3& a, const Vec3& b) {
     return norm(a - b);
 }
+// The angle between a and b in [0, π]; 0 when either is zero.
+inline double angleBetween(const Vec3& a, const Vec3& b) {
+    const double la = norm(a), lb = norm(b);
+    if (!(la > 0) || !(lb > 0)) return 0;
+    const double c = dot(a, b) / (la * lb);
+    return std::acos(c < -1 ? -1 : (c > 1 ? 1 : c));
+}
 inline bool isFinite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -49,6 +49,13 @@ TriangleMesh fadingCrease(int n, double c) {
     return m;
 }
 
+TriangleMesh baseMeshOf(const Parametrization& p) {
+    TriangleMesh base;
+    base.triangles = p.base.faces;
+    for (VertexId v : p.base.vertexOnMesh) base.positions.push_back(p.mesh.positions[v]);
+    return base;
+}
+
 } // namespace
 
 TEST_CASE("creaseCutGivesEachSectorOfACreaseVertexItsOwnCopy") {
@@ -90,6 +97,24 @@ TEST_CASE("creaseCutPrunesACreaseThatStartsInsideTheSurface") {
     CHECK(cut.mesh.vertexCount() == m.vertexCount());
 }
 
+TEST_CASE("creaseCutSeamsEveryAnnularSheetIntoADisk") {
+    // A torus of square cross-section: four bands between four crease circles.
+    const TriangleMesh m = subdivideMidpoint(torus(32, 4, 1.0, 0.35)).mesh;
+    CHECK(cutAlongCreases(m, kFortyDegrees).seamEdges == 0); // seams are asked for
+    const CreaseCut cut = cutAlongCreases(m, kFortyDegrees, true);
+    CHECK(cut.creaseEdges == 4 * 64);
+    CHECK(cut.seamEdges > 0);
+    const MeshTopology t = analyzeTopology(cut.mesh);
+    CHECK(t.manifold());
+    REQUIRE(t.components.size() == 4);
+    for (const ComponentTopology& c : t.components) {
+        CHECK(c.eulerCharacteristic == 1);
+        CHECK(c.boundaryLoops == 1);
+    }
+    // The seams' ends on the circles are corners (a crease meets a seam there).
+    CHECK(cut.corners.size() >= 4 * 3);
+}
+
 TEST_CASE("creaseCutOfASmoothMeshIsEmpty") {
     const CreaseCut cut = cutAlongCreases(icosphere(3), kFortyDegrees);
     CHECK(cut.empty());
@@ -111,9 +136,7 @@ TEST_CASE("creaseAlignedBaseComplexRunsAlongEveryCreaseAndHasCornersAsBaseVertic
     validateParametrization(p);
     test::checkParametrizationOnSurface(m, b);
 
-    TriangleMesh base;
-    base.triangles = p.base.faces;
-    for (VertexId v : p.base.vertexOnMesh) base.positions.push_back(p.mesh.positions[v]);
+    const TriangleMesh base = baseMeshOf(p);
     const MeshTopology t = analyzeTopology(base);
     CHECK(t.manifold());
     CHECK(t.orientable);
@@ -173,19 +196,29 @@ TEST_CASE("creaseAlignedCubeIsExactAtLevelZero") {
     test::checkRemeshBoundIndependently(m, r.remesh.mesh, 1e-9 * diagonal);
 }
 
-TEST_CASE("creaseAlignedTilesOfAnnularSheetsGlueIntoOneComplexWhoseRemeshMeetsItsBound") {
-    // A torus of square cross-section: four bands between four crease circles. A band is no
-    // disk, so it is tiled; the glue makes the tiles' boundary vertices agree across each
-    // circle.
+TEST_CASE("creaseAlignedAnnularSheetsGlueIntoOneComplexWhoseRemeshMeetsItsBound") {
+    // A torus of square cross-section: four bands between four crease circles, no corners. A
+    // band is no disk. Tiled, or seamed into a disk whose polygon has the seam's ends as
+    // corners; either way the glue makes the four bands' base vertices agree across each circle.
     const TriangleMesh m = subdivideMidpoint(torus(32, 4, 1.0, 0.35)).mesh;
     const double diagonal = surfaceBoundingBox(m).diagonal();
+    bool seams = false;
+    SUBCASE("tiled") {
+        seams = false;
+    }
+    SUBCASE("seamed") {
+        seams = true;
+    }
+    CAPTURE(seams);
     BaseComplexOptions bo;
     bo.creaseAngle = kFortyDegrees;
+    bo.creaseSeams = seams;
     bo.fallbackToTrivial = false;
     const BaseComplexBuild b = buildParametrization(m, bo);
     REQUIRE_MESSAGE(b.stats.creasesAligned, b.stats.creaseFallbackReason);
     CHECK(b.stats.creaseSheets == 4);
-    CHECK(b.stats.creasePolygonSheets == 0);
+    CHECK((b.stats.creaseSeamEdges > 0) == seams);
+    CHECK(b.stats.creasePolygonSheets == (seams ? 4u : 0u));
     CHECK(b.stats.creaseTrivialSheets == 0);
     CHECK(b.stats.creasePointsInserted + b.stats.creaseBaseVerticesAdded > 0);
     test::checkParametrizationOnSurface(m, b);
@@ -205,6 +238,21 @@ TEST_CASE("creaseAlignedTilesOfAnnularSheetsGlueIntoOneComplexWhoseRemeshMeetsIt
     CHECK(r.error.maxError <= o.epsilon1);
     CHECK(analyzeTopology(r.remesh.mesh).eulerCharacteristic == 0);
     test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
+}
+
+TEST_CASE("creaseAlignedComponentWithoutCreasesIsTiledBesideTheAlignedOnes") {
+    const TriangleMesh m = merged(fineCube(2), translated(icosphere(2), {3, 0, 0}));
+    BaseComplexOptions o;
+    o.creaseAngle = kFortyDegrees;
+    o.fallbackToTrivial = false;
+    const BaseComplexBuild b = buildParametrization(m, o);
+    REQUIRE_MESSAGE(b.stats.creasesAligned, b.stats.creaseFallbackReason);
+    CHECK(b.stats.creaseSheets == 7);
+    CHECK(b.stats.creasePolygonSheets == 6);
+    CHECK(b.stats.creaseTrivialSheets == 0);
+    CHECK(b.stats.tiles >= 4); // the sphere's
+    CHECK(b.stats.baseFaces > 12);
+    test::checkParametrizationOnSurface(m, b);
 }
 
 TEST_CASE("creaseAngleOnAMeshWithoutCreasesChangesNothing") {

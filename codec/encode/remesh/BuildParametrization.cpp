@@ -38,7 +38,11 @@ std::vector<std::vector<Vec3>> polylines(const DelaunayComplex& dc) {
 // components are numbered differently).
 void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
     const MeshTopology b = analyzeTopology(base), m = analyzeTopology(mesh);
-    if (!b.manifold() || !b.orientable) throwMeshError("the base complex is not an orientable manifold");
+    if (!b.manifold() || !b.orientable)
+        throwMeshError("the base complex is not an orientable manifold (" +
+                       std::to_string(b.nonManifoldEdges) + " non-manifold edges, " +
+                       std::to_string(b.nonManifoldVertices) + " non-manifold vertices, " +
+                       std::to_string(b.misorientedEdges) + " misoriented edges)");
     auto types = [](const MeshTopology& t) {
         std::vector<std::pair<std::int64_t, std::uint64_t>> v;
         for (const ComponentTopology& c : t.components)
@@ -174,9 +178,10 @@ SheetBuild buildSheets(const TriangleMesh& cutMesh, const std::vector<VertexId>&
 // to cut. Throws what the glue throws.
 std::optional<BaseComplexBuild> buildAlongCreases(const TriangleMesh& cleaned,
                                                   const BaseComplexOptions& options, BaseComplexStats& s) {
-    const CreaseCut cut = cutAlongCreases(cleaned, options.creaseAngle);
+    const CreaseCut cut = cutAlongCreases(cleaned, options.creaseAngle, options.creaseSeams);
     s.creaseEdges = cut.creaseEdges;
     s.creaseEdgesPruned = cut.prunedEdges;
+    s.creaseSeamEdges = cut.seamEdges;
     s.creaseCorners = std::uint32_t(cut.corners.size());
     if (cut.empty()) return std::nullopt;
     BaseComplexOptions onCut = options;
@@ -186,6 +191,7 @@ std::optional<BaseComplexBuild> buildAlongCreases(const TriangleMesh& cleaned,
     BaseComplexStats& bs = b.stats;
     bs.creaseEdges = s.creaseEdges;
     bs.creaseEdgesPruned = s.creaseEdgesPruned;
+    bs.creaseSeamEdges = s.creaseSeamEdges;
     bs.creaseCorners = s.creaseCorners;
     SheetBuild sheets = buildSheets(cut.mesh, cut.corners, onCut, bs);
     bs.creasePolygonSheets = sheets.polygonSheets;

@@ -35,6 +35,9 @@ struct BaseComplexOptions {
     // along every crease. When a stage fails on the cut mesh, M is tiled uncut and
     // stats.creaseFallbackReason says why.
     double creaseAngle = 0;
+    // Sheets of genus 0 with several loops are cut into disks along seams, so that they take
+    // their corner polygon instead of tiles. Off: it cost base faces on every shared mesh tried.
+    bool creaseSeams = false;
 };
 
 struct BaseComplexStats {
@@ -46,8 +49,8 @@ struct BaseComplexStats {
     std::vector<std::string> straighteningSkipReasons;
     // Creases (BaseComplexOptions::creaseAngle): edges cut, crease chains pruned, corners, M'
     // points copied across and base vertices added by the glue.
-    std::uint32_t creaseEdges = 0, creaseEdgesPruned = 0, creaseCorners = 0, creasePointsInserted = 0,
-                  creaseBaseVerticesAdded = 0;
+    std::uint32_t creaseEdges = 0, creaseSeamEdges = 0, creaseEdgesPruned = 0, creaseCorners = 0,
+                  creasePointsInserted = 0, creaseBaseVerticesAdded = 0;
     // Sheets of the cut mesh; those that are their own K⁰; disks whose K⁰ triangulates their
     // corner polygon (creases/SheetPolygon.h). The others are tiled.
     std::uint32_t creaseSheets = 0, creaseTrivialSheets = 0, creasePolygonSheets = 0;

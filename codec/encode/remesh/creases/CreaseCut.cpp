@@ -1,20 +1,20 @@
 // Crease detection, pruning and the cut of M into sheets (see the header).
 #include "codec/encode/remesh/creases/CreaseCut.h"
 
+#include "codec/encode/remesh/paths/CutParts.h"
 #include "mesh/HalfedgeMesh.h"
+#include "mesh/Topology.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
 
 namespace mrmesh {
 
 namespace {
-
-double angleBetween(const Vec3& a, const Vec3& b) {
-    const double la = norm(a), lb = norm(b);
-    if (!(la > 0) || !(lb > 0)) return 0;
-    return std::acos(std::clamp(dot(a, b) / (la * lb), -1.0, 1.0));
-}
 
 // Twice the area against the squared longest edge: below this a face's normal is decided by
 // rounding and by how the face was cut, not by the surface (a sliver or a needle).
@@ -32,9 +32,109 @@ std::vector<Vec3> reliableNormals(const TriangleMesh& mesh) {
     return normal;
 }
 
+// Each sector of v's fan, counter-clockwise from a cut edge (or from the boundary), gets its
+// own copy of v; the first keeps v's id.
+void splitAlongCuts(const TriangleMesh& mesh, const HalfedgeMesh& he, const std::vector<std::uint8_t>& cut,
+                    const std::vector<std::uint32_t>& cutDegree, CreaseCut& out) {
+    const VertexId nv = he.vertexCount();
+    out.mesh.positions = mesh.positions;
+    out.mesh.triangles = mesh.triangles;
+    out.originalVertex.resize(nv);
+    std::iota(out.originalVertex.begin(), out.originalVertex.end(), VertexId(0));
+    for (VertexId v = 0; v < nv; ++v) {
+        if (cutDegree[v] == 0 || he.isIsolated(v)) continue;
+        HalfedgeId start = he.vertexHalfedge(v);
+        if (!he.isBoundaryVertex(v)) // an interior vertex on a cut has at least two cut edges
+            he.forEachOutgoing(v, [&](HalfedgeId h) {
+                if (cut[h]) start = h;
+            });
+        VertexId copy = v;
+        bool first = true;
+        HalfedgeId h = start;
+        do {
+            if (cut[h] && !first) {
+                copy = VertexId(out.mesh.positions.size());
+                out.mesh.positions.push_back(mesh.positions[v]);
+                out.originalVertex.push_back(v);
+            }
+            first = false;
+            out.mesh.triangles[HalfedgeMesh::face(h)][h % 3] = copy;
+            h = he.ccwOutgoing(h);
+        } while (h != kInvalidId && h != start);
+    }
+}
+
+// Edges of M (undirected keys over M's vertex ids) that join the boundary loops of every sheet
+// of genus 0 with more than one loop into a tree: from the loops joined so far, the shortest
+// path over the sheet's interior edges to the nearest other loop, until all are joined.
+std::vector<std::uint64_t> seamEdges(const CreaseCut& cut) {
+    const HalfedgeMesh he(cut.mesh);
+    const MeshTopology topology = analyzeTopology(cut.mesh);
+    const std::vector<std::uint32_t>& componentOfFace = he.faceComponents();
+    std::vector<std::uint32_t> componentOfVertex(he.vertexCount(), kInvalidId);
+    for (FaceId f = 0; f < he.faceCount(); ++f)
+        for (VertexId v : cut.mesh.triangles[f]) componentOfVertex[v] = componentOfFace[f];
+    std::vector<std::vector<std::vector<HalfedgeId>>> loopsOf(he.componentCount());
+    for (std::vector<HalfedgeId>& loop : he.boundaryLoops())
+        loopsOf[componentOfFace[HalfedgeMesh::face(loop.front())]].push_back(std::move(loop));
+
+    std::vector<std::uint64_t> out;
+    std::vector<std::uint32_t> loopOf(he.vertexCount(), kInvalidId);
+    std::vector<double> dist(he.vertexCount(), std::numeric_limits<double>::infinity());
+    std::vector<VertexId> from(he.vertexCount(), kInvalidId);
+    for (std::uint32_t c = 0; c < he.componentCount() && c < topology.components.size(); ++c) {
+        const auto& loops = loopsOf[c];
+        const ComponentTopology& t = topology.components[c];
+        if (loops.size() < 2 || t.eulerCharacteristic != 2 - std::int64_t(loops.size())) continue;
+        std::vector<VertexId> vertices;
+        for (std::uint32_t l = 0; l < loops.size(); ++l)
+            for (HalfedgeId h : loops[l]) loopOf[he.from(h)] = l;
+        for (FaceId f = 0; f < he.faceCount(); ++f)
+            if (componentOfFace[f] == c)
+                for (VertexId v : cut.mesh.triangles[f]) vertices.push_back(v);
+        std::vector<std::uint8_t> joined(loops.size(), 0);
+        joined[0] = 1;
+        for (std::size_t added = 1; added < loops.size(); ++added) {
+            for (VertexId v : vertices)
+                dist[v] = std::numeric_limits<double>::infinity(), from[v] = kInvalidId;
+            using Entry = std::pair<double, VertexId>;
+            std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+            for (std::uint32_t l = 0; l < loops.size(); ++l)
+                if (joined[l])
+                    for (HalfedgeId h : loops[l]) {
+                        dist[he.from(h)] = 0;
+                        queue.push({0.0, he.from(h)});
+                    }
+            VertexId reached = kInvalidId;
+            while (!queue.empty()) {
+                const auto [d, v] = queue.top();
+                queue.pop();
+                if (d > dist[v]) continue;
+                if (loopOf[v] != kInvalidId && !joined[loopOf[v]]) {
+                    reached = v;
+                    break;
+                }
+                he.forEachOutgoing(v, [&](HalfedgeId h) {
+                    if (he.isBoundaryHalfedge(h)) return; // along a loop: already cut
+                    const VertexId w = he.to(h);
+                    const double nd = d + distance(cut.mesh.positions[v], cut.mesh.positions[w]);
+                    if (nd < dist[w]) dist[w] = nd, from[w] = v, queue.push({nd, w});
+                });
+            }
+            if (reached == kInvalidId) break;
+            joined[loopOf[reached]] = 1;
+            for (VertexId v = reached; from[v] != kInvalidId; v = from[v])
+                out.push_back(undirectedEdgeKey(cut.originalVertex[v], cut.originalVertex[from[v]]));
+        }
+        for (std::uint32_t l = 0; l < loops.size(); ++l)
+            for (HalfedgeId h : loops[l]) loopOf[he.from(h)] = kInvalidId;
+    }
+    return out;
+}
+
 } // namespace
 
-CreaseCut cutAlongCreases(const TriangleMesh& mesh, double featureAngle) {
+CreaseCut cutAlongCreases(const TriangleMesh& mesh, double featureAngle, bool seams) {
     CreaseCut out;
     const HalfedgeMesh he(mesh);
     const std::vector<Vec3> normal = reliableNormals(mesh);
@@ -77,32 +177,33 @@ CreaseCut cutAlongCreases(const TriangleMesh& mesh, double featureAngle) {
     }
     for (HalfedgeId h = 0; h < nh; ++h)
         if (crease[h] && he.opposite(h) > h) ++out.creaseEdges;
+    if (out.creaseEdges == 0) {
+        out.mesh = mesh;
+        out.originalVertex.resize(nv);
+        std::iota(out.originalVertex.begin(), out.originalVertex.end(), VertexId(0));
+        return out;
+    }
 
-    out.mesh.positions = mesh.positions;
-    out.mesh.triangles = mesh.triangles;
-    out.originalVertex.resize(nv);
-    for (VertexId v = 0; v < nv; ++v) out.originalVertex[v] = v;
+    splitAlongCuts(mesh, he, crease, creaseDegree, out);
     if (out.creaseEdges == 0) return out;
 
-    // Each sector of v's fan, counter-clockwise from a crease edge (or from the boundary), gets
-    // its own copy of v; the first keeps v's id.
-    for (VertexId v = 0; v < nv; ++v) {
-        if (creaseDegree[v] == 0 || he.isIsolated(v)) continue;
-        HalfedgeId start = he.vertexHalfedge(v);
-        if (!he.isBoundaryVertex(v)) start = creaseOutgoing(v); // an interior crease vertex has at least two
-        VertexId copy = v;
-        bool first = true;
-        HalfedgeId h = start;
-        do {
-            if (crease[h] && !first) {
-                copy = VertexId(out.mesh.positions.size());
-                out.mesh.positions.push_back(mesh.positions[v]);
-                out.originalVertex.push_back(v);
-            }
-            first = false;
-            out.mesh.triangles[HalfedgeMesh::face(h)][h % 3] = copy;
-            h = he.ccwOutgoing(h);
-        } while (h != kInvalidId && h != start);
+    // Seams: sheets of genus 0 with several boundary loops are cut into disks, so that every
+    // such sheet can take the polygon of its corners (SheetPolygon.h).
+    const std::vector<std::uint64_t> seamKeys = seams ? seamEdges(out) : std::vector<std::uint64_t>{};
+    if (!seamKeys.empty()) {
+        std::unordered_map<std::uint64_t, HalfedgeId> halfedgeOf;
+        for (HalfedgeId h = 0; h < nh; ++h)
+            if (he.opposite(h) != kInvalidId) halfedgeOf[undirectedEdgeKey(he.from(h), he.to(h))] = h;
+        for (std::uint64_t key : seamKeys) {
+            const auto it = halfedgeOf.find(key);
+            if (it == halfedgeOf.end() || crease[it->second]) continue;
+            const HalfedgeId h = it->second;
+            crease[h] = crease[he.opposite(h)] = 1;
+            ++creaseDegree[he.from(h)];
+            ++creaseDegree[he.to(h)];
+            ++out.seamEdges;
+        }
+        splitAlongCuts(mesh, he, crease, creaseDegree, out);
     }
 
     // Feature edges per vertex of M: the creases left and the boundary edges.

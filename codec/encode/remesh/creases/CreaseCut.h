@@ -12,6 +12,10 @@
 // one copy per sector of its fan between crease edges (a boundary vertex: one more), so the
 // cut mesh is again a manifold, its faces the faces of M in the same order.
 //
+// With seams, a sheet of genus 0 with several boundary loops (a flat face with holes, the wall
+// of a drilled hole) is cut further, along seams: shortest paths over its interior edges that join
+// its loops into a tree, so that it becomes a disk. The glue treats seams as creases.
+//
 // Corners are the vertices where three or more feature edges (creases and boundary edges)
 // meet, and crease vertices where the crease turns by more than the feature angle: every copy
 // of a corner must become a base vertex (CreaseGlue.h).
@@ -30,11 +34,14 @@ struct CreaseCut {
     std::vector<VertexId> corners;        // vertices of mesh (every copy) that must be base vertices
     std::uint32_t creaseEdges = 0;        // edges cut
     std::uint32_t prunedEdges = 0;        // crease edges of chains that end inside the surface
+    std::uint32_t seamEdges = 0;          // further edges cut so that sheets of genus 0 are disks
     bool empty() const { return creaseEdges == 0; }
 };
 
 // mesh must be a manifold, consistently oriented triangle mesh (HalfedgeMesh's precondition).
 // featureAngle in radians, in (0, π).
-CreaseCut cutAlongCreases(const TriangleMesh& mesh, double featureAngle);
+// seams: cut sheets of genus 0 with several loops into disks (off by default: measured not to
+// pay, docs/crease-alignment.md).
+CreaseCut cutAlongCreases(const TriangleMesh& mesh, double featureAngle, bool seams = false);
 
 } // namespace mrmesh

@@ -65,6 +65,8 @@ class Glue {
     Parametrization q_;
     const CreaseCut& cut_;
     std::unordered_map<std::uint64_t, FaceId> boundaryFace_; // directed boundary edge -> its face
+    std::vector<std::uint8_t>
+        onMeshBoundary_; // per M' vertex: its outgoing cut-boundary edge is M's boundary
     UnionFind same_;
 };
 
@@ -119,6 +121,7 @@ VertexId Glue::splitBoundaryEdge(VertexId u, VertexId w, const Vec3& at) {
 
 void Glue::matchPoints(CreaseGlueStats& stats) {
     const HalfedgeMesh he(q_.mesh);
+    boundaryFace_.clear();
     for (HalfedgeId h = 0; h < he.halfedgeCount(); ++h)
         if (he.isBoundaryHalfedge(h))
             boundaryFace_[directedKey(he.from(h), he.to(h))] = HalfedgeMesh::face(h);
@@ -145,6 +148,12 @@ void Glue::matchPoints(CreaseGlueStats& stats) {
         }
     }
 
+    onMeshBoundary_.assign(q_.mesh.vertexCount(), 0);
+    for (const auto& [key, list] : sides)
+        if (list.size() == 1) {
+            onMeshBoundary_[list[0].from] = 1;
+            for (VertexId v : list[0].inner) onMeshBoundary_[v] = 1;
+        }
     same_.grow(q_.mesh.vertexCount());
     std::vector<VertexId> firstCopy(cut_.originalVertex.empty() ? 0 : cut_.mesh.vertexCount(), kInvalidId);
     for (VertexId v = 0; v < cut_.mesh.vertexCount(); ++v) {
@@ -218,7 +227,8 @@ void Glue::unifyBaseVertices(const HarmonicMapOptions& harmonic, CreaseGlueStats
     same_.grow(q_.mesh.vertexCount());
 }
 
-// Glued, two sheets' edges between the same two crease points (a chord across each sheet
+// Glued, an edge between two copies of one point would be a loop, and two sheets' edges
+// between the same two crease points (a chord across each sheet
 // between two corners, for instance) would be two edges with the same ends, which K⁰ as a
 // triangle mesh cannot hold; and a region holding two copies of one crease point (a sheet
 // that reaches a crease from both sides) would be pinched there, no disk. Such edges, all but
@@ -227,16 +237,13 @@ void Glue::unifyBaseVertices(const HarmonicMapOptions& harmonic, CreaseGlueStats
 void Glue::separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& stats) {
     constexpr int kMaxRounds = 8;
     for (int round = 0;; ++round) {
+        // A split of last round on a crease made a point on one side only.
+        matchPoints(stats);
         unifyBaseVertices(harmonic, stats);
         const std::vector<VertexId>& onMesh = q_.base.vertexOnMesh;
-        std::unordered_map<std::uint64_t, std::vector<std::pair<VertexId, VertexId>>> glued;
         std::unordered_set<std::uint64_t> cutHalfedges;
         for (const Triangle& t : q_.base.faces)
-            for (int k = 0; k < 3; ++k) {
-                const VertexId a = t[k], b = t[(k + 1) % 3];
-                cutHalfedges.insert(directedKey(a, b));
-                glued[directedKey(same_.find(onMesh[a]), same_.find(onMesh[b]))].emplace_back(a, b);
-            }
+            for (int k = 0; k < 3; ++k) cutHalfedges.insert(directedKey(t[k], t[(k + 1) % 3]));
         auto interior = [&](VertexId a, VertexId b) { return cutHalfedges.count(directedKey(b, a)) > 0; };
         std::vector<BaseEdgeSplit> splits;
         std::unordered_set<std::uint64_t> splitEdges;
@@ -245,24 +252,55 @@ void Glue::separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& s
                 splits.push_back({a, b, 0.5, true, kInvalidId});
         };
 
+        // The base halfedges by the glued points they join. An edge whose two ends are copies
+        // of one point (a crease loop, a boundary loop or both sides of a seam spanned by a
+        // single edge) would join that point to itself: it is split. Otherwise a glued pair of
+        // points must be joined by one edge at most: one interior edge of a sheet (two
+        // halfedges), one crease (a halfedge on each side) or one boundary edge of M.
+        enum Kind : std::uint8_t { Interior, Crease, Boundary };
+        struct Halfedge {
+            VertexId a, b;
+            Kind kind;
+        };
+        std::unordered_map<std::uint64_t, std::vector<Halfedge>> joining;
+        for (const Triangle& t : q_.base.faces)
+            for (int k = 0; k < 3; ++k) {
+                const VertexId a = t[k], b = t[(k + 1) % 3];
+                const VertexId ra = same_.find(onMesh[a]), rb = same_.find(onMesh[b]);
+                if (ra == rb) {
+                    addSplit(a, b);
+                    continue;
+                }
+                const Kind kind =
+                    interior(a, b) ? Interior : (onMeshBoundary_[onMesh[a]] ? Boundary : Crease);
+                joining[undirectedEdgeKey(ra, rb)].push_back({a, b, kind});
+            }
         std::vector<std::uint64_t> keys;
-        for (const auto& [key, list] : glued)
+        for (const auto& [key, list] : joining)
             if (list.size() > 1) keys.push_back(key);
         std::sort(keys.begin(), keys.end());
         for (std::uint64_t key : keys) {
-            std::vector<std::pair<VertexId, VertexId>>& list = glued[key];
-            std::sort(list.begin(), list.end());
-            std::size_t kept = 0; // every interior edge but one is split; an edge on a crease is kept
-            for (const auto& [a, b] : list)
-                if (!interior(a, b)) ++kept;
-            if (kept > 1)
-                throwMeshError("crease glue: two crease edges of one direction join the same points");
-            for (const auto& [a, b] : list) {
-                if (!interior(a, b)) continue;
-                if (kept == 0)
-                    kept = 1;
-                else
-                    addSplit(a, b);
+            std::vector<Halfedge>& list = joining[key];
+            std::array<std::size_t, 3> count{};
+            for (const Halfedge& h : list) ++count[h.kind];
+            const std::size_t edges = (count[Interior] + 1) / 2 + (count[Crease] + 1) / 2 + count[Boundary];
+            if (edges <= 1) continue;
+            // Keep a crease first, then a boundary edge; split every other edge (a crease's
+            // other side gets the new point from the next round's match).
+            std::sort(list.begin(), list.end(), [](const Halfedge& x, const Halfedge& y) {
+                return std::tie(x.kind, x.a, x.b) < std::tie(y.kind, y.a, y.b);
+            });
+            const Halfedge& front = list.front();
+            bool partnerKept = false; // a crease's other side, in the opposite glued direction
+            for (const Halfedge& h : list) {
+                bool keep = &h == &front;
+                if (front.kind == Interior)
+                    keep = undirectedEdgeKey(h.a, h.b) == undirectedEdgeKey(front.a, front.b);
+                if (front.kind == Crease && h.kind == Crease && !partnerKept && &h != &front &&
+                    same_.find(onMesh[h.a]) != same_.find(onMesh[front.a])) {
+                    keep = partnerKept = true;
+                }
+                if (!keep) addSplit(h.a, h.b);
             }
         }
 
@@ -342,7 +380,6 @@ Parametrization Glue::identify(CreaseGlueStats& stats) {
 Parametrization glueAlongCreases(const Parametrization& p, const CreaseCut& cut,
                                  const HarmonicMapOptions& harmonic, CreaseGlueStats& stats) {
     Glue glue(p, cut);
-    glue.matchPoints(stats);
     glue.separateSheets(harmonic, stats);
     return glue.identify(stats);
 }

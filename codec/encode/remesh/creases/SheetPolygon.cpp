@@ -22,12 +22,7 @@ namespace mrmesh {
 namespace {
 
 double smallestAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
-    auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
-        const Vec3 u = q - p, w = r - p;
-        const double lu = norm(u), lw = norm(w);
-        if (!(lu > 0) || !(lw > 0)) return 0.0;
-        return std::acos(std::clamp(dot(u, w) / (lu * lw), -1.0, 1.0));
-    };
+    auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) { return angleBetween(q - p, r - p); };
     return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
 }
 

@@ -7,15 +7,7 @@
 
 namespace mrmesh {
 
-namespace {
-
-double angleBetween(const Vec3& a, const Vec3& b) {
-    const double la = norm(a), lb = norm(b);
-    if (!(la > 0) || !(lb > 0)) return 0;
-    return std::acos(std::clamp(dot(a, b) / (la * lb), -1.0, 1.0));
-}
-
-} // namespace
+namespace {} // namespace
 
 std::vector<FeatureCorner> sharpCorners(const TriangleMesh& mesh, double featureAngle) {
     const std::size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
