@@ -227,13 +227,12 @@ void Glue::unifyBaseVertices(const HarmonicMapOptions& harmonic, CreaseGlueStats
     same_.grow(q_.mesh.vertexCount());
 }
 
-// Glued, an edge between two copies of one point would be a loop, and two sheets' edges
-// between the same two crease points (a chord across each sheet
-// between two corners, for instance) would be two edges with the same ends, which K⁰ as a
-// triangle mesh cannot hold; and a region holding two copies of one crease point (a sheet
-// that reaches a crease from both sides) would be pinched there, no disk. Such edges, all but
-// one, and the longest interior side of such regions are bisected inside their sheets; a
-// split on a crease makes a new crease point, which the next round's union copies across.
+// Glued, an edge between two copies of one point would be a loop; two edges between the same
+// two points (chords across two sheets between the same corners, or two arcs of one crease
+// loop) would be a double edge, which K⁰ as a triangle mesh cannot hold; and a region holding
+// two copies of one point (a sheet that reaches a crease from both sides) would be pinched
+// there, no disk. Such edges, all but one, and the longest interior side of such regions are
+// bisected; a split on a crease makes a point on one side, which the next round matches.
 void Glue::separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& stats) {
     constexpr int kMaxRounds = 8;
     for (int round = 0;; ++round) {
