@@ -56,6 +56,17 @@ TriangleMesh baseMeshOf(const Parametrization& p) {
     return base;
 }
 
+// buildParametrization at 40°, failing with its reason when the creases are not aligned.
+BaseComplexBuild alignedBuild(const TriangleMesh& m, bool seams = false) {
+    BaseComplexOptions o;
+    o.creaseAngle = kFortyDegrees;
+    o.creaseSeams = seams;
+    o.fallbackToTrivial = false;
+    BaseComplexBuild b = buildParametrization(m, o);
+    REQUIRE_MESSAGE(b.stats.creasesAligned, b.stats.creaseFallbackReason);
+    return b;
+}
+
 } // namespace
 
 TEST_CASE("creaseCutGivesEachSectorOfACreaseVertexItsOwnCopy") {
@@ -123,11 +134,7 @@ TEST_CASE("creaseCutOfASmoothMeshIsEmpty") {
 
 TEST_CASE("creaseAlignedBaseComplexRunsAlongEveryCreaseAndHasCornersAsBaseVertices") {
     const TriangleMesh m = fineCube(3);
-    BaseComplexOptions o;
-    o.creaseAngle = kFortyDegrees;
-    o.fallbackToTrivial = false;
-    const BaseComplexBuild b = buildParametrization(m, o);
-    REQUIRE_MESSAGE(b.stats.creasesAligned, b.stats.creaseFallbackReason);
+    const BaseComplexBuild b = alignedBuild(m);
     CHECK(b.stats.creaseSheets == 6);
     // Each square is its own corner polygon, two triangles.
     CHECK(b.stats.creasePolygonSheets == 6);
@@ -222,11 +229,7 @@ TEST_CASE("creaseAlignedAnnularSheetsGlueIntoOneComplexWhoseRemeshMeetsItsBound"
     CHECK(b.stats.creaseTrivialSheets == 0);
     CHECK(b.stats.creasePointsInserted + b.stats.creaseBaseVerticesAdded > 0);
     test::checkParametrizationOnSurface(m, b);
-    TriangleMesh base;
-    base.triangles = b.parametrization.base.faces;
-    for (VertexId v : b.parametrization.base.vertexOnMesh)
-        base.positions.push_back(b.parametrization.mesh.positions[v]);
-    const MeshTopology t = analyzeTopology(base);
+    const MeshTopology t = analyzeTopology(baseMeshOf(b.parametrization));
     CHECK(t.manifold());
     CHECK(t.eulerCharacteristic == 0);
 
@@ -242,11 +245,7 @@ TEST_CASE("creaseAlignedAnnularSheetsGlueIntoOneComplexWhoseRemeshMeetsItsBound"
 
 TEST_CASE("creaseAlignedComponentWithoutCreasesIsTiledBesideTheAlignedOnes") {
     const TriangleMesh m = merged(fineCube(2), translated(icosphere(2), {3, 0, 0}));
-    BaseComplexOptions o;
-    o.creaseAngle = kFortyDegrees;
-    o.fallbackToTrivial = false;
-    const BaseComplexBuild b = buildParametrization(m, o);
-    REQUIRE_MESSAGE(b.stats.creasesAligned, b.stats.creaseFallbackReason);
+    const BaseComplexBuild b = alignedBuild(m);
     CHECK(b.stats.creaseSheets == 7);
     CHECK(b.stats.creasePolygonSheets == 6);
     CHECK(b.stats.creaseTrivialSheets == 0);

@@ -62,6 +62,25 @@ void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
 // serve, or one coarser than its tiles (a facet of a few triangles), is its own base complex
 // without the others being so; their parametrizations joined over the cut mesh's vertex ids
 // (M' vertices past them appended).
+// The counts and times of a tiled sheet's build, added to the whole's.
+void addSheetStats(const BaseComplexStats& sheet, BaseComplexStats& s) {
+    s.tiles += sheet.tiles;
+    s.refinementLevels = std::max(s.refinementLevels, sheet.refinementLevels);
+    s.tilingAttempts += sheet.tilingAttempts;
+    s.harmonicMaps += sheet.harmonicMaps;
+    s.weightFallbacks += sheet.weightFallbacks;
+    s.chordsSplit += sheet.chordsSplit;
+    s.snappedCrossings += sheet.snappedCrossings;
+    s.snappedMidpoints += sheet.snappedMidpoints;
+    s.unsnappedRetries += sheet.unsnappedRetries;
+    s.straightened += sheet.straightened;
+    s.straighteningSkipped += sheet.straighteningSkipped;
+    s.secondsTiling += sheet.secondsTiling;
+    s.secondsInitialPaths += sheet.secondsInitialPaths;
+    s.secondsStraightening += sheet.secondsStraightening;
+    s.secondsParametrization += sheet.secondsParametrization;
+}
+
 struct SheetBuild {
     Parametrization parametrization;
     std::vector<std::uint32_t> tileOfFace; // per face of the cut mesh
@@ -103,44 +122,26 @@ SheetBuild buildSheets(const TriangleMesh& cutMesh, const std::vector<VertexId>&
         ++out.sheets;
         std::vector<std::uint8_t> cornerOfSheetVertex(global.size());
         for (VertexId v = 0; v < global.size(); ++v) cornerOfSheetVertex[v] = isCorner[global[v]];
+        // A disk takes its corner polygon, or itself when that is no coarser; anything else is
+        // tiled (and is itself when the tiling fails or is no coarser).
         std::string why;
         std::optional<Parametrization> polygon =
             polygonParametrization(sheet, cornerOfSheetVertex, polygonOptions, why);
         BaseComplexBuild b;
+        bool ownTile = true; // one tile for the debug stages
         if (polygon && polygon->base.faces.size() < sheet.faceCount()) {
             b.parametrization = std::move(*polygon);
             ++out.polygonSheets;
-            for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
-            ++tileOffset;
         } else if (polygon) {
             b.parametrization = trivialParametrization(sheet);
             ++out.trivialSheets;
-            for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
-            ++tileOffset;
         } else {
             b = buildParametrization(sheet, onCut);
+            addSheetStats(b.stats, s);
+            out.trivialSheets += b.stats.usedTrivial;
+            ownTile = b.stats.usedTrivial;
         }
-        const BaseComplexStats& bs = b.stats;
-        out.trivialSheets += bs.usedTrivial;
-        s.tiles += bs.tiles;
-        s.refinementLevels = std::max(s.refinementLevels, bs.refinementLevels);
-        s.tilingAttempts += bs.tilingAttempts;
-        s.harmonicMaps += bs.harmonicMaps;
-        s.weightFallbacks += bs.weightFallbacks;
-        s.chordsSplit += bs.chordsSplit;
-        s.snappedCrossings += bs.snappedCrossings;
-        s.snappedMidpoints += bs.snappedMidpoints;
-        s.unsnappedRetries += bs.unsnappedRetries;
-        s.straightened += bs.straightened;
-        s.straighteningSkipped += bs.straighteningSkipped;
-        s.secondsTiling += bs.secondsTiling;
-        s.secondsInitialPaths += bs.secondsInitialPaths;
-        s.secondsStraightening += bs.secondsStraightening;
-        s.secondsParametrization += bs.secondsParametrization;
-
-        // Tiles per face of the cut mesh, for the debug stages (a trivial sheet is one tile).
-        if (polygon) {
-        } else if (bs.usedTrivial) {
+        if (ownTile) {
             for (FaceId f : faces) out.tileOfFace[f] = tileOffset;
             ++tileOffset;
         } else {

@@ -53,7 +53,7 @@ class Glue {
     void matchPoints(CreaseGlueStats& stats);
     void unifyBaseVertices(const HarmonicMapOptions& harmonic, CreaseGlueStats& stats);
     void separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& stats);
-    Parametrization identify(CreaseGlueStats& stats);
+    Parametrization identify();
 
   private:
     VertexId original(VertexId v) const { return cut_.originalVertex[v]; }
@@ -155,7 +155,7 @@ void Glue::matchPoints(CreaseGlueStats& stats) {
             for (VertexId v : list[0].inner) onMeshBoundary_[v] = 1;
         }
     same_.grow(q_.mesh.vertexCount());
-    std::vector<VertexId> firstCopy(cut_.originalVertex.empty() ? 0 : cut_.mesh.vertexCount(), kInvalidId);
+    std::vector<VertexId> firstCopy(cut_.mesh.vertexCount(), kInvalidId);
     for (VertexId v = 0; v < cut_.mesh.vertexCount(); ++v) {
         VertexId& c = firstCopy[original(v)];
         if (c == kInvalidId)
@@ -337,7 +337,7 @@ void Glue::separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& s
     }
 }
 
-Parametrization Glue::identify(CreaseGlueStats& stats) {
+Parametrization Glue::identify() {
     const std::size_t n = q_.mesh.vertexCount();
     std::vector<VertexId> newId(n, kInvalidId);
     Parametrization out;
@@ -362,10 +362,7 @@ Parametrization Glue::identify(CreaseGlueStats& stats) {
     for (std::size_t b = 0; b < newBase.size(); ++b) {
         const VertexId m = newId[q_.base.vertexOnMesh[b]];
         auto [it, inserted] = baseOfMeshVertex.emplace(m, VertexId(out.base.vertexOnMesh.size()));
-        if (inserted)
-            out.base.vertexOnMesh.push_back(m);
-        else
-            ++stats.baseVerticesMerged;
+        if (inserted) out.base.vertexOnMesh.push_back(m);
         newBase[b] = it->second;
     }
     out.base.faces = std::move(q_.base.faces);
@@ -380,7 +377,7 @@ Parametrization glueAlongCreases(const Parametrization& p, const CreaseCut& cut,
                                  const HarmonicMapOptions& harmonic, CreaseGlueStats& stats) {
     Glue glue(p, cut);
     glue.separateSheets(harmonic, stats);
-    return glue.identify(stats);
+    return glue.identify();
 }
 
 } // namespace mrmesh

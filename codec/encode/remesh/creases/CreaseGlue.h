@@ -31,10 +31,9 @@
 namespace mrmesh {
 
 struct CreaseGlueStats {
-    std::uint32_t pointsInserted = 0;     // step 1: M' points copied to the other side of a crease
-    std::uint32_t baseVerticesAdded = 0;  // step 2: copies made base vertices
-    std::uint32_t separatingSplits = 0;   // base edges bisected so that sheets meet only along creases
-    std::uint32_t baseVerticesMerged = 0; // step 3: base vertices that were copies of another
+    std::uint32_t pointsInserted = 0;    // step 1: M' points copied to the other side of a crease
+    std::uint32_t baseVerticesAdded = 0; // step 2: copies made base vertices
+    std::uint32_t separatingSplits = 0;  // base edges bisected so that sheets meet only along creases
     BaseRefinementStats refinement;
 };
 
