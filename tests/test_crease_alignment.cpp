@@ -10,6 +10,7 @@
 #include "support/BaseComplexChecks.h"
 #include "support/RunCli.h"
 #include "support/Shapes.h"
+#include "support/SharedMeshes.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -252,6 +253,21 @@ TEST_CASE("creaseAlignedComponentWithoutCreasesIsTiledBesideTheAlignedOnes") {
     CHECK(b.stats.tiles >= 4); // the sphere's
     CHECK(b.stats.baseFaces > 12);
     test::checkParametrizationOnSurface(m, b);
+}
+
+TEST_CASE("creaseAlignedBaseComplexOfALowPolyAssetIsReproducible") {
+    // The Fox: tiled, polygon and one-face sheets side by side, and a glue that needs several
+    // rounds; a glue reading past its per-vertex tables once made this vary from run to run.
+    const std::string path = requireSharedMesh("gltf_Fox.glb");
+    if (path.empty()) return;
+    const TriangleMesh m = test::readCleanedSharedMesh(path);
+    const BaseComplexBuild a = alignedBuild(m), b = alignedBuild(m);
+    CHECK(a.stats.creasePolygonSheets > 0);
+    CHECK(a.stats.creaseTrivialSheets > 0);
+    CHECK(a.parametrization.base.faces == b.parametrization.base.faces);
+    CHECK(a.parametrization.mesh.positions == b.parametrization.mesh.positions);
+    CHECK(a.parametrization.cornerParams == b.parametrization.cornerParams);
+    test::checkParametrizationOnSurface(m, a);
 }
 
 TEST_CASE("creaseAngleOnAMeshWithoutCreasesChangesNothing") {

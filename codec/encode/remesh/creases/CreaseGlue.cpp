@@ -239,6 +239,8 @@ void Glue::separateSheets(const HarmonicMapOptions& harmonic, CreaseGlueStats& s
         // A split of last round on a crease made a point on one side only.
         matchPoints(stats);
         unifyBaseVertices(harmonic, stats);
+        // The union only adds vertices inside regions: none is on the boundary of M.
+        onMeshBoundary_.resize(q_.mesh.vertexCount(), 0);
         const std::vector<VertexId>& onMesh = q_.base.vertexOnMesh;
         std::unordered_set<std::uint64_t> cutHalfedges;
         for (const Triangle& t : q_.base.faces)
