@@ -47,6 +47,7 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     options.remesh.maxLevel = o.maxLevel;
     options.remesh.refinement.featureAngle = featureAngleRadians(o.featureAngleDegrees);
     options.remesh.base.creaseAngle = featureAngleRadians(o.creaseAngleDegrees);
+    if (!o.fitKnots) options.remesh.fitting.maxRounds = 0;
     options.remesh.resampling.strategy = samplingStrategy(o.sampling);
     options.remesh.epsilon1 = o.eps1.absolute(input.diagonal);
     options.compression.epsilon2 = o.eps2.absolute(input.diagonal);
@@ -88,6 +89,7 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     s.creasesAligned = r.remesh.base.stats.creasesAligned;
     s.creaseFallbackReason = r.remesh.base.stats.creaseFallbackReason;
     s.errorPerLevel = r.remesh.errorPerLevel;
+    s.knotFittingRounds = r.remesh.knotFittingRounds;
     if (r.remesh.refinement.used) {
         s.refinementRounds = r.remesh.refinement.rounds;
         s.tiledBaseFaces = r.remesh.refinement.baseFacesBefore;

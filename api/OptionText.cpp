@@ -38,6 +38,12 @@ Sampling parseSampling(const std::string& text, const std::string& optionName) {
     throw Error(ErrorKind::Usage, optionName + ": '" + text + "' is not hybrid, param or geom");
 }
 
+bool parseKnotFitting(const std::string& text, const std::string& optionName) {
+    if (text == "fit") return true;
+    if (text == "interpolate") return false;
+    throw Error(ErrorKind::Usage, optionName + ": '" + text + "' is not fit or interpolate");
+}
+
 double parseFeatureAngle(const std::string& text, const std::string& optionName) {
     if (text == "off") return 0;
     double degrees = 0;

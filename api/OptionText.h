@@ -18,6 +18,8 @@ Tolerance parseTolerance(const std::string& text, const std::string& optionName)
 Wavelet parseWavelet(const std::string& text, const std::string& optionName); // lifted, lazy
 // hybrid, param (parametric), geom (geometric)
 Sampling parseSampling(const std::string& text, const std::string& optionName);
+// --knots: "fit" (true) or "interpolate" (false).
+bool parseKnotFitting(const std::string& text, const std::string& optionName);
 // Degrees in (0, 180), or "off" (0).
 double parseFeatureAngle(const std::string& text, const std::string& optionName);
 

@@ -29,6 +29,7 @@ struct EncodeCommandOptions {
     int maxLevel = 7;
     std::string featureAngle = "off";
     std::string creaseAngle = "off";
+    std::string knots = "fit";
     std::string statsPath;
 };
 
@@ -41,6 +42,7 @@ int runEncode(const EncodeCommandOptions& o, const Context& ctx) {
     options.maxLevel = o.maxLevel;
     options.featureAngleDegrees = parseFeatureAngle(o.featureAngle, names.featureAngle);
     options.creaseAngleDegrees = parseFeatureAngle(o.creaseAngle, "--crease-angle");
+    options.fitKnots = parseKnotFitting(o.knots, "--knots");
     options.sampling = parseSampling(o.sampling, "--sampling");
     checkEncoderOptions(options, names);
 
@@ -99,6 +101,7 @@ void addEncodeCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
     cmd->add_option("--crease-angle", o->creaseAngle, kCreaseAngleHelp)->default_str("off");
+    cmd->add_option("--knots", o->knots, kKnotsHelp)->default_str("fit");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->callback([o, &ctx] { ctx.exitCode = runEncode(*o, ctx); });
 }

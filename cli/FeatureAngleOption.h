@@ -10,6 +10,12 @@ inline constexpr const char* kFeatureAngleHelp =
     "Dihedral/turning angle in degrees above which a vertex is a sharp corner that the base complex "
     "may get a vertex at when refined where the error is; 'off' (the default) disables";
 
+// --knots (codec/encode/remesh/resampling/KnotFitting.h).
+inline constexpr const char* kKnotsHelp =
+    "Vertices of the remesh: 'fit' (the default) moves those of a level that misses eps1 by less than "
+    "2 times off the surface where that lowers the exact error, so that a coarser level meets eps1; "
+    "'interpolate' keeps every vertex on the input surface (Eck et al. section 7)";
+
 // --crease-angle (codec/encode/remesh/creases/): experimental, off by default.
 inline constexpr const char* kCreaseAngleHelp =
     "Experimental: dihedral angle in degrees above which the mesh is cut open along its creases "

@@ -29,6 +29,7 @@ struct RemeshCommandOptions {
     int maxLevel = 7;
     std::string featureAngle = "off";
     std::string creaseAngle = "off";
+    std::string knots = "fit";
     std::string statsPath, debugDir;
 };
 
@@ -54,6 +55,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
     options.refinement.featureAngle =
         featureAngleRadians(parseFeatureAngle(o.featureAngle, "--feature-angle"));
     options.base.creaseAngle = featureAngleRadians(parseFeatureAngle(o.creaseAngle, "--crease-angle"));
+    if (!parseKnotFitting(o.knots, "--knots")) options.fitting.maxRounds = 0;
 
     Progress progress(ctx.quiet);
     EncoderInput input = readEncoderInput(o.input, progress, ctx.quiet);
@@ -110,6 +112,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
         if (r.refinement.used) {
             const RemeshRefinementReport& rr = r.refinement;
             j["refinement"] = {{"target_level", rr.targetLevel},
+                               {"target_level_raised", rr.targetRaised},
                                {"rounds", rr.rounds},
                                {"base_faces_before", rr.baseFacesBefore},
                                {"edges_split", rr.stats.edgesSplit},
@@ -119,6 +122,7 @@ int runRemesh(const RemeshCommandOptions& o, const Context& ctx) {
                                {"worst_error_per_round", rr.worstErrorPerRound}};
         }
         j["error_points_evaluated"] = r.error.pointsEvaluated;
+        j["knot_fitting_rounds"] = r.knotFittingRounds;
         AreaSpread spread = triangleAreaSpread(r.remesh.mesh);
         j["area_spread"] = {{"min_over_mean", spread.min},
                             {"max_over_mean", spread.max},
@@ -161,6 +165,7 @@ void addRemeshCommand(CLI::App& app, Context& ctx) {
     cmd->add_option("--max-level", o->maxLevel, "Highest subdivision level J to try")->default_str("7");
     cmd->add_option("--feature-angle", o->featureAngle, kFeatureAngleHelp)->default_str("off");
     cmd->add_option("--crease-angle", o->creaseAngle, kCreaseAngleHelp)->default_str("off");
+    cmd->add_option("--knots", o->knots, kKnotsHelp)->default_str("fit");
     cmd->add_option("--stats", o->statsPath, "Write statistics as JSON to this file");
     cmd->add_option("--debug-dir", o->debugDir, "Write the stages as coloured PLY meshes into this folder");
     cmd->callback([o, &ctx] { ctx.exitCode = runRemesh(*o, ctx); });

@@ -90,6 +90,7 @@ nlohmann::json encodeStatsJson(const EncoderStats& s) {
     j["used_trivial_base"] = s.trivialBase;
     if (s.trivialBase) j["fallback_reason"] = s.fallbackReason;
     j["error_per_level"] = s.errorPerLevel;
+    j["knot_fitting_rounds"] = s.knotFittingRounds;
     if (s.creasesAligned || !s.creaseFallbackReason.empty()) {
         j["creases"] = {{"aligned", s.creasesAligned}};
         if (!s.creasesAligned) j["creases"]["fallback_reason"] = s.creaseFallbackReason;

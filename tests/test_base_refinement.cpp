@@ -298,3 +298,54 @@ TEST_CASE("remesherConvergesNearAFanOfNeedles" * doctest::test_suite("slow")) {
     CHECK(r.remesh.mesh.faceCount() <= 100 * m.faceCount());
     test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
 }
+
+TEST_CASE("remesherEndsWithTheFittedRemeshItsRefinementMetEps1With" * doctest::test_suite("slow")) {
+    // With the refinement's rounds fitted, tray_bottom (genus 23) meets 0.5% at J* = 3 only with
+    // fitted knots, 1.6 times below the interpolating error there: the level choice after the
+    // refinement must keep that remesh rather than look for J* again within its own fitting
+    // factor (which once ended in exit 1).
+    const std::string path = test::requireSharedMesh("tray_bottom.stl");
+    if (path.empty()) return;
+    const TriangleMesh m = test::readCleanMesh(path);
+    RemeshOptions o;
+    o.epsilon1 = 0.005 * surfaceBoundingBox(m).diagonal();
+    o.refinement.fitKnots = true;
+    const RemeshResult r = remeshMesh(m, o);
+    MESSAGE("tray_bottom at 0.5%: " << r.base.stats.baseFaces << " base faces, J = " << r.remesh.level()
+                                    << ", " << r.knotFittingRounds << " fitting rounds");
+    CHECK(r.refinement.used);
+    CHECK(r.knotFittingRounds > 0);
+    CHECK_FALSE(r.base.stats.usedTrivial);
+    CHECK(r.remesh.level() >= 2);
+    CHECK(r.error.maxError <= o.epsilon1);
+    CHECK(r.base.stats.baseFaces <= m.faceCount() / 4);
+    REQUIRE(r.errorPerLevel.size() == std::size_t(r.remesh.level() + 1));
+    CHECK(r.errorPerLevel.back() == r.error.maxError);
+    test::checkRemeshBoundIndependently(m, r.remesh.mesh, r.error.maxError);
+}
+
+TEST_CASE("remesherRaisesTheTargetLevelOnceRatherThanGrowTheBaseComplexPastItsPreferredSize") {
+    // cat_head needs refinement at 0.5%. With no room for the base complex to grow (its
+    // preferred size is the tiled one) and the small-input rule off, the first refinement
+    // round goes a level up instead; the result still meets ε1 with a checked bound.
+    const TriangleMesh m = test::readCleanMesh((test::sourceDir() / "data" / "cat_head.obj").string());
+    const double diagonal = surfaceBoundingBox(m).diagonal();
+    RemeshOptions o;
+    o.epsilon1 = 0.005 * diagonal;
+    o.refinement.maxTrivialFaces = 0;
+    o.refinement.preferredBaseFacesPerInputFace = 1.0;
+    const RemeshResult grown = remeshMesh(m, o);
+    o.refinement.preferredBaseFacesPerInputFace = 0;
+    const RemeshResult raised = remeshMesh(m, o);
+    MESSAGE("cat_head at 0.5%: J* " << grown.refinement.targetLevel << " with " << grown.base.stats.baseFaces
+                                    << " base faces, raised J* " << raised.refinement.targetLevel << " with "
+                                    << raised.base.stats.baseFaces);
+    REQUIRE(grown.refinement.used);
+    REQUIRE(raised.refinement.used);
+    CHECK_FALSE(grown.refinement.targetRaised);
+    CHECK(raised.refinement.targetRaised);
+    CHECK(raised.base.stats.baseFaces <= grown.base.stats.baseFaces);
+    CHECK(raised.error.maxError <= o.epsilon1);
+    CHECK(raised.remesh.mesh.faceCount() <= 100 * m.faceCount());
+    test::checkRemeshBoundIndependently(m, raised.remesh.mesh, raised.error.maxError);
+}

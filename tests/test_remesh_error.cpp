@@ -1,3 +1,4 @@
+#include "codec/encode/remesh/resampling/KnotFitting.h"
 #include "codec/encode/remesh/resampling/RemeshError.h"
 #include "mesh/Error.h"
 #include "support/Shapes.h"
@@ -47,10 +48,11 @@ double denseError(const ParametrizationQueries& rho, const Remesh& r, int n) {
     return e;
 }
 
-LevelChoiceOptions levels(int minLevel, int maxLevel) {
+LevelChoiceOptions levels(int minLevel, int maxLevel, int fittingRounds = 0) {
     LevelChoiceOptions o;
     o.minLevel = minLevel;
     o.maxLevel = maxLevel;
+    o.fitting.maxRounds = fittingRounds;
     return o;
 }
 
@@ -133,6 +135,7 @@ TEST_CASE("chooseSubdivisionLevelPicksTheSmallestLevelMeetingTheTolerance") {
         double epsilon = 0.5 * (errors[target] + errors[target - 1]);
         int expected = 0;
         while (errors[expected] > epsilon) ++expected;
+        // Interpolating knots only: the levels' errors are those measured above.
         LevelChoice choice = chooseSubdivisionLevel(rho, epsilon, levels(0, 6));
         CHECK(choice.remesh.level() == expected);
         CHECK(choice.error.maxError <= epsilon);
@@ -153,4 +156,97 @@ TEST_CASE("chooseSubdivisionLevelFailsCleanlyWhenTheMaximumLevelIsTooCoarse") {
         CHECK(e.kind() == ErrorKind::Mesh);
         CHECK(std::string(e.what()).find("cannot be met by level J ≤ 2") != std::string::npos);
     }
+}
+
+TEST_CASE("knotFittingLowersTheErrorOfASphereAndReportsTheExactBoundOfItsPositions") {
+    // Every chord of a sphere lies inside it: the interpolant's error is one-sided, which
+    // moving the knots outwards centres.
+    for (int which : {0, 1}) {
+        test::CoarseCase c = test::coarseCases()[which];
+        Parametrization p = test::subdividedParametrization(c.base, {3, true, c.shape});
+        ParametrizationQueries rho(p);
+        for (int level : {1, 2}) {
+            CAPTURE(c.name);
+            CAPTURE(level);
+            Remesh r = resample(rho, level);
+            const RemeshErrorReport interpolating = remeshError(rho, r);
+            const std::vector<Vec3> before = r.mesh.positions;
+            KnotFittingReport how;
+            const RemeshErrorReport fitted = fitKnotPositions(rho, r, {}, &how);
+            MESSAGE(c.name << " level " << level << ": " << interpolating.maxError << " -> "
+                           << fitted.maxError << " in " << how.roundsKept << " rounds");
+            CHECK(how.roundsKept >= 1);
+            CHECK(fitted.maxError < 0.9 * interpolating.maxError);
+            CHECK(how.errorAfter == fitted.maxError);
+            CHECK(r.mesh.positions != before);
+            // The report is that of the positions left in the remesh ...
+            CHECK(remeshError(rho, r).maxError == fitted.maxError);
+            // ... and no densely sampled point exceeds it.
+            CHECK(denseError(rho, r, 24) <= fitted.maxError + 1e-12);
+        }
+    }
+}
+
+TEST_CASE("knotFittingLeavesAnExactInterpolationAsItIs") {
+    test::CoarseCase c = test::coarseCases()[3];
+    Parametrization p = test::subdividedParametrization(c.base, {2, false, c.shape});
+    ParametrizationQueries rho(p);
+    Remesh r = resample(rho, 2, {SamplingStrategy::Parametric});
+    const std::vector<Vec3> before = r.mesh.positions;
+    KnotFittingReport how;
+    const RemeshErrorReport fitted = fitKnotPositions(rho, r, {}, &how);
+    CHECK(fitted.maxError < 1e-12);
+    CHECK(how.roundsKept == 0);
+    CHECK(r.mesh.positions == before);
+}
+
+TEST_CASE("chooseSubdivisionLevelTakesAFittedLevelThatMeetsTheToleranceInterpolationMisses") {
+    test::CoarseCase c = test::coarseCases()[0];
+    Parametrization p = test::subdividedParametrization(c.base, {4, true, c.shape});
+    ParametrizationQueries rho(p);
+    for (int level : {1, 2}) {
+        CAPTURE(level);
+        Remesh r = resample(rho, level);
+        const RemeshErrorReport interpolating = remeshError(rho, r);
+        const double fitted = fitKnotPositions(rho, r).maxError;
+        REQUIRE(fitted < interpolating.maxError);
+        // Between the fitted and the interpolating error of this level.
+        const double epsilon = 0.5 * (fitted + interpolating.maxError);
+        LevelChoice withFitting = chooseSubdivisionLevel(rho, epsilon, levels(0, 6, 2));
+        CHECK(withFitting.remesh.level() == level);
+        CHECK(withFitting.error.maxError <= epsilon);
+        CHECK(withFitting.error.maxError == remeshError(rho, withFitting.remesh).maxError);
+        LevelChoice without = chooseSubdivisionLevel(rho, epsilon, levels(0, 6, 0));
+        CHECK(without.remesh.level() > level);
+    }
+}
+
+TEST_CASE("chooseSubdivisionLevelRefinesFromInterpolatedKnotsAfterFittingALevel") {
+    // A fitted level that still misses ε1 must not leak its moved positions into the next:
+    // the next level's old vertices are ρ at their knots again, as resample gives them.
+    test::CoarseCase c = test::coarseCases()[1];
+    Parametrization p = test::subdividedParametrization(c.base, {4, true, c.shape});
+    ParametrizationQueries rho(p);
+    const double interpolating1 = remeshError(rho, resample(rho, 1)).maxError;
+    Remesh level1 = resample(rho, 1);
+    const double fitted1 = fitKnotPositions(rho, level1).maxError;
+    // Within the fitting factor of level 1, so that level 1 is fitted.
+    const double epsilon = interpolating1 / 1.45;
+    LevelChoiceOptions o = levels(0, 6, 2);
+    REQUIRE(interpolating1 <= o.fitting.withinFactor * epsilon);
+    LevelChoice choice = chooseSubdivisionLevel(rho, epsilon, o);
+    MESSAGE("level 1: " << interpolating1 << " interpolating, " << fitted1 << " fitted; ε1 " << epsilon
+                        << " chose level " << choice.remesh.level());
+    CHECK(choice.remesh.level() == (fitted1 <= epsilon ? 1 : 2));
+    CHECK(choice.error.maxError <= epsilon);
+    CHECK(choice.error.maxError == remeshError(rho, choice.remesh).maxError);
+    // The chosen level is resampled from ρ and fitted, if at all, from there: the same positions
+    // as fitting a fresh resample of it.
+    Remesh fresh = resample(rho, choice.remesh.level());
+    if (choice.fittingRounds > 0) {
+        std::vector<std::vector<KnotResidual>> residuals;
+        RemeshErrorReport e = remeshError(rho, fresh, &residuals);
+        fitKnotPositions(rho, fresh, std::move(e), std::move(residuals), o.fitting, epsilon);
+    }
+    CHECK(choice.remesh.mesh.positions == fresh.mesh.positions);
 }

@@ -56,6 +56,10 @@ struct EncoderOptions {
     // Experimental. 0: off; else in (0, 180): M is cut open along the creases sharper than this,
     // tiled and glued back, so that base edges run along every crease (remesh/creases/).
     double creaseAngleDegrees = 0;
+    // The remesh's vertices may leave the surface where that lowers its exact error (a level
+    // that misses eps1 by less than 2 times is fitted; remesh/resampling/KnotFitting.h); false
+    // keeps them at ρ(x), on the input surface, as Eck et al. §7 place them.
+    bool fitKnots = true;
     std::string name; // stored in the file's `name` chunk ("" stores none)
     // Told each stage's name as it starts ("cleaning", "base complex (...)", "wavelet
     // analysis", ...), on the calling thread. Returning false cancels the encode.
@@ -123,6 +127,7 @@ struct EncoderStats {
     bool creasesAligned = false;
     std::string creaseFallbackReason;
     std::vector<double> errorPerLevel; // [error_per_level] exact L∞ of M^j, j = 0..J
+    int knotFittingRounds = 0;         // [knot_fitting_rounds] fitting rounds kept in M^J (fitKnots)
     // [refinement] K⁰ refined where the error is (Remesher.h): rounds, and base faces before.
     std::uint32_t refinementRounds = 0;
     std::uint32_t tiledBaseFaces = 0;

@@ -2,6 +2,7 @@
 #include "codec/encode/remesh/Remesher.h"
 
 #include "codec/encode/remesh/refinement/FeatureCorners.h"
+#include "codec/encode/remesh/resampling/KnotFitting.h"
 #include "mesh/Error.h"
 
 #include <algorithm>
@@ -228,12 +229,14 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
     LevelChoiceOptions levels;
     levels.maxLevel = maxLevel;
     levels.resampling = options.resampling;
+    levels.fitting = options.fitting;
     std::string firstFailure;
     try {
         LevelChoice choice = chooseSubdivisionLevel(*queries, options.epsilon1, levels);
         result.remesh = std::move(choice.remesh);
         result.error = choice.error;
         result.errorPerLevel = std::move(choice.errorPerLevel);
+        result.knotFittingRounds = choice.fittingRounds;
     } catch (const Error& e) {
         if (e.kind() != ErrorKind::Mesh) throw;
         firstFailure = e.what();
@@ -252,14 +255,37 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
         const std::uint64_t maxBaseFaces = std::max<std::uint64_t>(
             rr.baseFacesBefore,
             std::uint64_t(options.refinement.maxBaseFacesPerInputFace * double(cleaned.faceCount())));
+        const std::uint64_t preferredBaseFaces =
+            cleaned.faceCount() > options.refinement.maxTrivialFaces
+                ? std::max<std::uint64_t>(rr.baseFacesBefore,
+                                          std::uint64_t(options.refinement.preferredBaseFacesPerInputFace *
+                                                        double(cleaned.faceCount())))
+                : maxBaseFaces;
+        bool mayRaiseTarget = true; // until the budget has made J* go down once
         // Corners are found once, on M' as it is now: refinement only adds flat vertices.
         std::vector<FeatureCorner> corners;
         if (options.refinement.featureAngle > 0)
             corners = sharpCorners(result.base.parametrization.mesh, options.refinement.featureAngle);
         std::string why;
+        // The remesh at J* that met ε1 in the last round, kept: the level choice below need not
+        // find it again (and its fitting, not limited to the level choice's factor, may be what
+        // met ε1).
+        std::optional<Remesh> met;
+        RemeshErrorReport metError;
+        int metFittingRounds = 0;
         for (;;) {
             Remesh trial = resample(*queries, rr.targetLevel, options.resampling);
-            RemeshErrorReport report = remeshError(*queries, trial);
+            // With fitKnots, the per-face errors that choose the splits are those of fitted knots:
+            // a face that fitting brings within ε1 needs no split.
+            std::vector<std::vector<KnotResidual>> residuals;
+            KnotFittingOptions loopFitting = options.fitting;
+            if (!options.refinement.fitKnots) loopFitting.maxRounds = 0;
+            RemeshErrorReport report =
+                remeshError(*queries, trial, loopFitting.maxRounds > 0 ? &residuals : nullptr);
+            KnotFittingReport fitted;
+            if (report.maxError > options.epsilon1 && loopFitting.maxRounds > 0)
+                report = fitKnotPositions(*queries, trial, std::move(report), std::move(residuals),
+                                          loopFitting, 0, &fitted);
             rr.worstErrorPerRound.push_back(report.maxError);
             std::vector<std::uint32_t> bad;
             std::vector<Barycentric> worst;
@@ -268,7 +294,12 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
                     bad.push_back(f);
                     worst.push_back(report.whereInBaseFace[f]);
                 }
-            if (bad.empty()) break;
+            if (bad.empty()) {
+                met.emplace(std::move(trial));
+                metError = std::move(report);
+                metFittingRounds = fitted.roundsKept;
+                break;
+            }
             if (rr.rounds >= options.refinement.maxRounds) {
                 why = std::to_string(rr.rounds) + " refinement rounds";
                 break;
@@ -279,6 +310,14 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
                 splitsTowardsWorstPoints(result.base.parametrization, bad, worst);
             const std::uint64_t after =
                 queries->baseFaceCount() + 2 * splits.size() + 4 * newBaseVertices.size();
+            if (after > preferredBaseFaces && mayRaiseTarget && rr.targetLevel < options.maxLevel &&
+                (queries->baseFaceCount() << (2 * (rr.targetLevel + 1))) <= faceLimit) {
+                // One level more instead of a base complex beyond its preferred size.
+                ++rr.targetLevel;
+                rr.targetRaised = true;
+                mayRaiseTarget = false;
+                continue;
+            }
             if (after > maxBaseFaces) {
                 why = "refinement would exceed " + std::to_string(maxBaseFaces) + " base faces";
                 break;
@@ -290,6 +329,7 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
                     break;
                 }
                 --rr.targetLevel;
+                mayRaiseTarget = false;
                 continue;
             }
             Parametrization refined = refineBaseComplex(result.base.parametrization, newBaseVertices, splits,
@@ -317,11 +357,27 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
             queries.emplace(result.base.parametrization);
             rr.targetLevel = 0;
         }
-        levels.maxLevel = rr.targetLevel;
-        LevelChoice choice = chooseSubdivisionLevel(*queries, options.epsilon1, levels);
+        // The smallest level that meets ε1: one below J* if any does, else the remesh of J*.
+        LevelChoice choice;
+        if (met) {
+            if (rr.targetLevel > 0) {
+                levels.maxLevel = rr.targetLevel - 1;
+                choice = searchSubdivisionLevel(*queries, options.epsilon1, levels);
+            }
+            if (!choice.met) {
+                choice.remesh = std::move(*met);
+                choice.error = std::move(metError);
+                choice.errorPerLevel.push_back(choice.error.maxError);
+                choice.fittingRounds = metFittingRounds;
+            }
+        } else {
+            levels.maxLevel = rr.targetLevel;
+            choice = chooseSubdivisionLevel(*queries, options.epsilon1, levels);
+        }
         result.remesh = std::move(choice.remesh);
-        result.error = choice.error;
+        result.error = std::move(choice.error);
         result.errorPerLevel = std::move(choice.errorPerLevel);
+        result.knotFittingRounds = choice.fittingRounds;
         // The debug stage "base mesh" and the counts follow the refined K⁰.
         const Parametrization& p = result.base.parametrization;
         result.base.baseMesh.triangles = p.base.faces;

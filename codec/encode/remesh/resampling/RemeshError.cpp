@@ -1,6 +1,7 @@
 // Exact L∞ remeshing error over the overlay π ∪ K^J, and the subdivision level (Eck et al. §7.2).
 #include "codec/encode/remesh/resampling/RemeshError.h"
 
+#include "codec/encode/remesh/resampling/KnotFitting.h"
 #include "mesh/Error.h"
 #include "mesh/ParallelFor.h"
 
@@ -17,6 +18,7 @@ namespace {
 struct ParamEdge {
     ParamPoint a, b;
     Vec3 xa, xb;
+    VertexId va = kInvalidId, vb = kInvalidId; // for a K^J edge: its vertices
 };
 
 // One per thread; the per-face maxima go to the shared report's arrays, each face written by
@@ -25,6 +27,30 @@ struct Accumulator {
     RemeshErrorReport report;
     double* faceMax = nullptr;
     Barycentric* faceWhere = nullptr;
+    // When residuals are asked for: this worker's sums over the current base face, dense by
+    // K^J vertex, and the vertices touched (moved into the face's list when it is done).
+    std::vector<KnotResidual> sums;
+    std::vector<VertexId> touched;
+    void addResidual(VertexId v, double weight, const Vec3& residual) {
+        if (sums.empty() || !(weight > 0)) return;
+        KnotResidual& r = sums[v];
+        if (r.weight == 0 && r.vertex == kInvalidId) {
+            r.vertex = v;
+            touched.push_back(v);
+        }
+        r.weightedResidual = r.weightedResidual + weight * residual;
+        r.weight += weight;
+    }
+    void takeResiduals(std::vector<KnotResidual>& out) {
+        std::sort(touched.begin(), touched.end());
+        out.clear();
+        out.reserve(touched.size());
+        for (VertexId v : touched) {
+            out.push_back(sums[v]);
+            sums[v] = KnotResidual{};
+        }
+        touched.clear();
+    }
     void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
         ++report.pointsEvaluated;
         if (!(error <= faceMax[face])) {
@@ -109,6 +135,8 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                 Vec3 rhoJ = (1 - t) * k.xa + t * k.xb;
                 ++acc.report.crossings;
                 acc.add(distance(rho, rhoJ), rho, face, m.a + s * dm);
+                acc.addResidual(k.va, 1 - t, rho - rhoJ);
+                acc.addResidual(k.vb, t, rho - rhoJ);
             }
     }
 }
@@ -121,10 +149,12 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
                       std::vector<std::uint32_t>& knotSeen);
 } // namespace
 
-RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh) {
+RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& remesh,
+                              std::vector<std::vector<KnotResidual>>* residualsOfBaseFace) {
     const Parametrization& p = rho.parametrization();
     const SubdivisionConnectivity& k = remesh.connectivity;
     RemeshErrorReport result;
+    if (residualsOfBaseFace) residualsOfBaseFace->assign(rho.baseFaceCount(), {});
     result.maxErrorOfBaseFace.assign(rho.baseFaceCount(), 0.0);
     result.whereInBaseFace.assign(rho.baseFaceCount(), Barycentric{1.0 / 3, 1.0 / 3, 1.0 / 3});
     // Base faces are independent: threads take them in increasing order, each keeping the first
@@ -142,8 +172,10 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
         if (meshSeen[worker].empty()) { // first face of this worker
             meshSeen[worker].assign(p.mesh.vertexCount(), kInvalidId);
             knotSeen[worker].assign(k.vertexCount(), kInvalidId);
+            if (residualsOfBaseFace) acc.sums.assign(k.vertexCount(), KnotResidual{});
         }
         evaluateFaceImpl(rho, remesh, std::uint32_t(face), acc, meshSeen[worker], knotSeen[worker]);
+        if (residualsOfBaseFace) acc.takeResiduals((*residualsOfBaseFace)[face]);
     });
     bool first = true;
     for (const Accumulator& acc : accumulators) {
@@ -186,12 +218,11 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
             knotFaces[i] = fine[t];
         }
         ParamTriangleGrid knotGrid(knotTris);
-        auto rhoJ = [&](ParamPoint q) {
+        auto locateKnotFace = [&](ParamPoint q) {
             GridLocation g = knotGrid.locate(q);
             if (g.triangle == kInvalidId)
                 throwMeshError("remesh error: a point of K⁰ lies in no triangle of K^J");
-            const Triangle& t = knotFaces[g.triangle];
-            return g.bary[0] * knotPos[t[0]] + g.bary[1] * knotPos[t[1]] + g.bary[2] * knotPos[t[2]];
+            return g;
         };
 
         // (i) M' vertices: ρ is their position.
@@ -205,7 +236,11 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
                 meshSeen[v] = face;
                 ++acc.report.meshVertices;
                 ParamPoint q = paramPoint(p.cornerParams[3 * f + c]);
-                acc.add(distance(p.mesh.positions[v], rhoJ(q)), p.mesh.positions[v], face, q);
+                GridLocation g = locateKnotFace(q);
+                const Triangle& t = knotFaces[g.triangle];
+                Vec3 rhoJ = g.bary[0] * knotPos[t[0]] + g.bary[1] * knotPos[t[1]] + g.bary[2] * knotPos[t[2]];
+                acc.add(distance(p.mesh.positions[v], rhoJ), p.mesh.positions[v], face, q);
+                for (int i = 0; i < 3; ++i) acc.addResidual(t[i], g.bary[i], p.mesh.positions[v] - rhoJ);
             }
         }
         // (ii) knots: ρ^J interpolates ρ there, evaluated to catch a wrong knot position.
@@ -218,6 +253,7 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
                 BasePoint x{face, toBarycentric(knotTris[i][c])};
                 Vec3 onMesh = rho.position(rho.locateInFace(x));
                 acc.add(distance(onMesh, knotPos[v]), onMesh, face, knotTris[i][c]);
+                acc.addResidual(v, 1.0, onMesh - knotPos[v]);
             }
         // (iii) crossings of M' edges with K^J edges.
         std::vector<ParamEdge> meshEdges, knotEdges;
@@ -231,8 +267,8 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
         for (std::uint32_t s : uniqueEdgeSides(knotFaces)) {
             std::uint32_t i = s / 3;
             int c = int(s % 3), d = (c + 1) % 3;
-            knotEdges.push_back(
-                {knotTris[i][c], knotTris[i][d], knotPos[knotFaces[i][c]], knotPos[knotFaces[i][d]]});
+            knotEdges.push_back({knotTris[i][c], knotTris[i][d], knotPos[knotFaces[i][c]],
+                                 knotPos[knotFaces[i][d]], knotFaces[i][c], knotFaces[i][d]});
         }
         addCrossings(meshEdges, knotEdges, face, acc);
     }
@@ -240,24 +276,46 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
 
 } // namespace
 
-LevelChoice chooseSubdivisionLevel(const ParametrizationQueries& rho, double epsilon1,
+LevelChoice searchSubdivisionLevel(const ParametrizationQueries& rho, double epsilon1,
                                    const LevelChoiceOptions& options) {
     if (options.minLevel < 0 || options.maxLevel < options.minLevel)
         throw Error(ErrorKind::Usage, "subdivision levels must satisfy 0 ≤ min ≤ max");
     LevelChoice choice;
     choice.remesh = resample(rho, options.minLevel, options.resampling);
-    double best = 0;
+    const bool fitting = options.fitting.maxRounds > 0;
+    std::vector<std::vector<KnotResidual>> residuals;
     for (int j = options.minLevel;; ++j) {
-        choice.error = remeshError(rho, choice.remesh);
+        choice.error = remeshError(rho, choice.remesh, fitting ? &residuals : nullptr);
+        std::vector<Vec3> interpolating;
+        if (fitting && choice.error.maxError > epsilon1 &&
+            choice.error.maxError <= options.fitting.withinFactor * epsilon1) {
+            interpolating = choice.remesh.mesh.positions;
+            KnotFittingReport fitted;
+            choice.error = fitKnotPositions(rho, choice.remesh, std::move(choice.error), std::move(residuals),
+                                            options.fitting, epsilon1, &fitted);
+            choice.fittingRounds = fitted.roundsKept;
+        }
         choice.errorPerLevel.push_back(choice.error.maxError);
-        best = j == options.minLevel ? choice.error.maxError : std::min(best, choice.error.maxError);
-        if (choice.error.maxError <= epsilon1) return choice;
-        if (j >= options.maxLevel) break;
+        if (choice.error.maxError <= epsilon1) {
+            choice.met = true;
+            return choice;
+        }
+        if (j >= options.maxLevel) return choice;
+        // Level j + 1 is resampled from ρ; the fitted positions of this level are dropped.
+        if (!interpolating.empty()) choice.remesh.mesh.positions = std::move(interpolating);
+        choice.fittingRounds = 0;
         refineRemesh(choice.remesh, rho, options.resampling);
     }
+}
+
+LevelChoice chooseSubdivisionLevel(const ParametrizationQueries& rho, double epsilon1,
+                                   const LevelChoiceOptions& options) {
+    LevelChoice choice = searchSubdivisionLevel(rho, epsilon1, options);
+    if (choice.met) return choice;
     std::ostringstream s;
     s.precision(6);
-    s << "ε1 = " << epsilon1 << " cannot be met by level J ≤ " << options.maxLevel << ": best error " << best;
+    s << "ε1 = " << epsilon1 << " cannot be met by level J ≤ " << options.maxLevel << ": best error "
+      << *std::min_element(choice.errorPerLevel.begin(), choice.errorPerLevel.end());
     throwMeshError(s.str());
 }
 
