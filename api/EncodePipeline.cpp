@@ -93,6 +93,7 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     if (r.remesh.refinement.used) {
         s.refinementRounds = r.remesh.refinement.rounds;
         s.tiledBaseFaces = r.remesh.refinement.baseFacesBefore;
+        s.refinementTargetRaised = r.remesh.refinement.targetRaised;
     }
     s.seconds["clean"] = input.cleanSeconds;
     for (const auto& [name, seconds] : r.remesh.seconds) s.seconds["remesh_" + name] = seconds;

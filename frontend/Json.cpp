@@ -96,7 +96,9 @@ nlohmann::json encodeStatsJson(const EncoderStats& s) {
         if (!s.creasesAligned) j["creases"]["fallback_reason"] = s.creaseFallbackReason;
     }
     if (s.refinementRounds > 0)
-        j["refinement"] = {{"rounds", s.refinementRounds}, {"base_faces_before", s.tiledBaseFaces}};
+        j["refinement"] = {{"rounds", s.refinementRounds},
+                           {"base_faces_before", s.tiledBaseFaces},
+                           {"target_level_raised", s.refinementTargetRaised}};
     j["seconds"] = s.seconds;
     return j;
 }

@@ -30,7 +30,7 @@ nlohmann::json remeshStats(const std::string& input, const fs::path& out, const 
 
 TEST_CASE("remeshKnotsFitReachesACoarserLevelThanInterpolationWithinAnIndependentlyCheckedBound") {
     // spot: with interpolated knots, a tolerance just below the error of level J − 1 needs J; a
-    // fitted J − 1 may meet it. Either way the bound written is that of the vertices written.
+    // fitted J − 1 meets it. Either way the bound written is that of the vertices written.
     const std::string spot = test::sample("spot.obj");
     const fs::path dir = test::scratchDir("knots");
     const nlohmann::json plain = remeshStats(spot, dir / "plain.obj", "1%", "interpolate");
@@ -47,8 +47,8 @@ TEST_CASE("remeshKnotsFitReachesACoarserLevelThanInterpolationWithinAnIndependen
                        << fitted["level"] << " (" << fitted["knot_fitting_rounds"] << " rounds)");
     CHECK(interpolated["level"] == level);
     CHECK(interpolated["knot_fitting_rounds"] == 0);
-    CHECK(fitted["level"] <= level);
-    if (fitted["level"] < level) CHECK(fitted["knot_fitting_rounds"] > 0);
+    CHECK(fitted["level"] < level);
+    CHECK(fitted["knot_fitting_rounds"] > 0);
     const TriangleMesh input = test::readCleanMesh(spot);
     for (const char* name : {"interpolated", "fitted"}) {
         CAPTURE(name);

@@ -230,14 +230,15 @@ TEST_CASE("chooseSubdivisionLevelRefinesFromInterpolatedKnotsAfterFittingALevel"
     const double interpolating1 = remeshError(rho, resample(rho, 1)).maxError;
     Remesh level1 = resample(rho, 1);
     const double fitted1 = fitKnotPositions(rho, level1).maxError;
-    // Within the fitting factor of level 1, so that level 1 is fitted.
-    const double epsilon = interpolating1 / 1.45;
+    // Within the fitting factor of level 1, so that level 1 is fitted, but below what fitting
+    // reaches there, so that level 2 is resampled after it.
+    const double epsilon = 0.97 * fitted1;
     LevelChoiceOptions o = levels(0, 6, 2);
     REQUIRE(interpolating1 <= o.fitting.withinFactor * epsilon);
     LevelChoice choice = chooseSubdivisionLevel(rho, epsilon, o);
     MESSAGE("level 1: " << interpolating1 << " interpolating, " << fitted1 << " fitted; ε1 " << epsilon
                         << " chose level " << choice.remesh.level());
-    CHECK(choice.remesh.level() == (fitted1 <= epsilon ? 1 : 2));
+    REQUIRE(choice.remesh.level() == 2);
     CHECK(choice.error.maxError <= epsilon);
     CHECK(choice.error.maxError == remeshError(rho, choice.remesh).maxError);
     // The chosen level is resampled from ρ and fitted, if at all, from there: the same positions

@@ -126,11 +126,14 @@ struct EncoderStats {
     // [creases] with creaseAngleDegrees: whether base edges run along every crease, and why not.
     bool creasesAligned = false;
     std::string creaseFallbackReason;
-    std::vector<double> errorPerLevel; // [error_per_level] exact L∞ of M^j, j = 0..J
-    int knotFittingRounds = 0;         // [knot_fitting_rounds] fitting rounds kept in M^J (fitKnots)
+    // [error_per_level] exact L∞ of M^j, j = 0..J, each as the level choice tried it (fitted
+    // where that level was fitted, so the entries below J are not those of the file's prefixes)
+    std::vector<double> errorPerLevel;
+    int knotFittingRounds = 0; // [knot_fitting_rounds] fitting rounds kept in M^J (fitKnots)
     // [refinement] K⁰ refined where the error is (Remesher.h): rounds, and base faces before.
     std::uint32_t refinementRounds = 0;
     std::uint32_t tiledBaseFaces = 0;
+    bool refinementTargetRaised = false; // [refinement.target_level_raised] Remesher.h
     // [seconds] per stage: "clean", "remesh_*", "analysis", "compression", ..., "total"
     std::map<std::string, double> seconds;
 };

@@ -311,8 +311,9 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
             const std::uint64_t after =
                 queries->baseFaceCount() + 2 * splits.size() + 4 * newBaseVertices.size();
             if (after > preferredBaseFaces && mayRaiseTarget && rr.targetLevel < options.maxLevel &&
-                (queries->baseFaceCount() << (2 * (rr.targetLevel + 1))) <= faceLimit) {
-                // One level more instead of a base complex beyond its preferred size.
+                (std::uint64_t(queries->baseFaceCount()) << (2 * (rr.targetLevel + 1))) <= faceLimit) {
+                // One level more instead of a base complex beyond its preferred size (on an input
+                // of at most maxTrivialFaces, that is its largest: a last try before failing).
                 ++rr.targetLevel;
                 rr.targetRaised = true;
                 mayRaiseTarget = false;

@@ -32,7 +32,8 @@ struct BaseRefinementRule {
     // Base faces may grow to this many times the input's faces before the remesher gives up.
     double maxBaseFacesPerInputFace = 1.0;
     // On an input above maxTrivialFaces, a refinement that would take K⁰ past this many base
-    // faces per input face raises J* by one instead, once, where the face budget allows it: a
+    // faces per input face raises J* by one instead, once, where the face budget allows it (on a
+    // smaller input only where K⁰ would pass maxBaseFacesPerInputFace, before failing): a
     // base complex far smaller than M (the format's first bytes, and every LOD's floor) is
     // worth a larger remesh. Measured on the coarse CAD meshes, whose error falls as h.
     double preferredBaseFacesPerInputFace = 0.25;
@@ -66,7 +67,7 @@ struct RemeshRefinementReport {
     std::uint32_t rounds = 0;  // bisection rounds
     std::uint32_t baseFacesBefore = 0;
     BaseRefinementStats stats;
-    std::vector<double> worstErrorPerRound; // at J*, before each round
+    std::vector<double> worstErrorPerRound; // at J* as it then was, before each round and change of J*
 };
 
 struct RemeshResult {

@@ -45,10 +45,11 @@ RemeshErrorReport fitKnotPositions(const ParametrizationQueries& rho, Remesh& re
 }
 
 RemeshErrorReport fitKnotPositions(const ParametrizationQueries& rho, Remesh& remesh,
-                                   const KnotFittingOptions& options, KnotFittingReport* report) {
+                                   const KnotFittingOptions& options, KnotFittingReport* report,
+                                   double target) {
     std::vector<std::vector<KnotResidual>> residuals;
     RemeshErrorReport error = remeshError(rho, remesh, &residuals);
-    return fitKnotPositions(rho, remesh, std::move(error), std::move(residuals), options, 0, report);
+    return fitKnotPositions(rho, remesh, std::move(error), std::move(residuals), options, target, report);
 }
 
 } // namespace mrmesh

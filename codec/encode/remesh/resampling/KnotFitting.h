@@ -22,7 +22,8 @@ struct KnotFittingReport {
     double errorBefore = 0, errorAfter = 0;
 };
 
-// Moves remesh.mesh.positions (every level's vertices: level j's are a prefix) and returns the
+// Moves remesh.mesh.positions (every vertex of K^J, those of coarser levels too, so the prefix
+// of level j < J is no longer ρ at its knots) and returns the
 // error report of the positions it leaves there. `error` and `residuals` must be those of
 // remeshError(rho, remesh, &residuals) at the positions given. With target > 0, fitting stops
 // once the target is out of reach (it is not a tolerance: the caller compares).
@@ -30,9 +31,9 @@ RemeshErrorReport fitKnotPositions(const ParametrizationQueries& rho, Remesh& re
                                    std::vector<std::vector<KnotResidual>> residuals,
                                    const KnotFittingOptions& options, double target = 0,
                                    KnotFittingReport* report = nullptr);
-// The same, evaluating the error of the positions given first.
+// The same, evaluating the error and residuals of the positions given first.
 RemeshErrorReport fitKnotPositions(const ParametrizationQueries& rho, Remesh& remesh,
                                    const KnotFittingOptions& options = {},
-                                   KnotFittingReport* report = nullptr);
+                                   KnotFittingReport* report = nullptr, double target = 0);
 
 } // namespace mrmesh

@@ -27,29 +27,29 @@ struct Accumulator {
     RemeshErrorReport report;
     double* faceMax = nullptr;
     Barycentric* faceWhere = nullptr;
-    // When residuals are asked for: this worker's sums over the current base face, dense by
-    // K^J vertex, and the vertices touched (moved into the face's list when it is done).
-    std::vector<KnotResidual> sums;
-    std::vector<VertexId> touched;
+    // When residuals are asked for: this worker's sums over the current base face, one slot per
+    // K^J vertex met there (slotOf maps a vertex to it; kInvalidId elsewhere), handed to the
+    // face's list when the face is done. Memory: 4 bytes per K^J vertex and worker, plus the
+    // current face's slots.
+    bool collecting = false;
+    std::vector<std::uint32_t> slotOf;
+    std::vector<KnotResidual> slots;
     void addResidual(VertexId v, double weight, const Vec3& residual) {
-        if (sums.empty() || !(weight > 0)) return;
-        KnotResidual& r = sums[v];
-        if (r.weight == 0 && r.vertex == kInvalidId) {
-            r.vertex = v;
-            touched.push_back(v);
+        if (!collecting || !(weight > 0)) return;
+        if (slotOf[v] == kInvalidId) {
+            slotOf[v] = std::uint32_t(slots.size());
+            slots.push_back({v, {}, 0});
         }
+        KnotResidual& r = slots[slotOf[v]];
         r.weightedResidual = r.weightedResidual + weight * residual;
         r.weight += weight;
     }
     void takeResiduals(std::vector<KnotResidual>& out) {
-        std::sort(touched.begin(), touched.end());
-        out.clear();
-        out.reserve(touched.size());
-        for (VertexId v : touched) {
-            out.push_back(sums[v]);
-            sums[v] = KnotResidual{};
-        }
-        touched.clear();
+        for (const KnotResidual& r : slots) slotOf[r.vertex] = kInvalidId;
+        std::sort(slots.begin(), slots.end(),
+                  [](const KnotResidual& a, const KnotResidual& b) { return a.vertex < b.vertex; });
+        out = std::move(slots);
+        slots.clear();
     }
     void add(double error, const Vec3& where, std::uint32_t face, ParamPoint p) {
         ++report.pointsEvaluated;
@@ -135,6 +135,10 @@ void addCrossings(const std::vector<ParamEdge>& meshEdges, const std::vector<Par
                 Vec3 rhoJ = (1 - t) * k.xa + t * k.xb;
                 ++acc.report.crossings;
                 acc.add(distance(rho, rhoJ), rho, face, m.a + s * dm);
+                // A crossing met in several cells that both edges pass through adds its
+                // residual each time: its weight in the fit grows with the grid (a bias of the
+                // fit's weights, never of the bound; counting it once would change the measured
+                // tables of bench/remesh, so it waits for their next run).
                 acc.addResidual(k.va, 1 - t, rho - rhoJ);
                 acc.addResidual(k.vb, t, rho - rhoJ);
             }
@@ -172,7 +176,10 @@ RemeshErrorReport remeshError(const ParametrizationQueries& rho, const Remesh& r
         if (meshSeen[worker].empty()) { // first face of this worker
             meshSeen[worker].assign(p.mesh.vertexCount(), kInvalidId);
             knotSeen[worker].assign(k.vertexCount(), kInvalidId);
-            if (residualsOfBaseFace) acc.sums.assign(k.vertexCount(), KnotResidual{});
+            if (residualsOfBaseFace) {
+                acc.collecting = true;
+                acc.slotOf.assign(k.vertexCount(), kInvalidId);
+            }
         }
         evaluateFaceImpl(rho, remesh, std::uint32_t(face), acc, meshSeen[worker], knotSeen[worker]);
         if (residualsOfBaseFace) acc.takeResiduals((*residualsOfBaseFace)[face]);
@@ -243,7 +250,10 @@ void evaluateFaceImpl(const ParametrizationQueries& rho, const Remesh& remesh, s
                 for (int i = 0; i < 3; ++i) acc.addResidual(t[i], g.bary[i], p.mesh.positions[v] - rhoJ);
             }
         }
-        // (ii) knots: ρ^J interpolates ρ there, evaluated to catch a wrong knot position.
+        // (ii) knots: ρ^J interpolates ρ there unless the knots were fitted (KnotFitting.h);
+        // evaluated either way, which also catches a wrong knot position. Like the M' vertices,
+        // a knot on a base edge is a sample of each base face it is in, so its own residual
+        // weighs a little more in its fit than one inside a face.
         for (std::uint32_t i = 0; i < perBase; ++i)
             for (int c = 0; c < 3; ++c) {
                 VertexId v = knotFaces[i][c];
@@ -283,16 +293,15 @@ LevelChoice searchSubdivisionLevel(const ParametrizationQueries& rho, double eps
     LevelChoice choice;
     choice.remesh = resample(rho, options.minLevel, options.resampling);
     const bool fitting = options.fitting.maxRounds > 0;
-    std::vector<std::vector<KnotResidual>> residuals;
     for (int j = options.minLevel;; ++j) {
-        choice.error = remeshError(rho, choice.remesh, fitting ? &residuals : nullptr);
+        choice.error = remeshError(rho, choice.remesh);
         std::vector<Vec3> interpolating;
         if (fitting && choice.error.maxError > epsilon1 &&
             choice.error.maxError <= options.fitting.withinFactor * epsilon1) {
             interpolating = choice.remesh.mesh.positions;
             KnotFittingReport fitted;
-            choice.error = fitKnotPositions(rho, choice.remesh, std::move(choice.error), std::move(residuals),
-                                            options.fitting, epsilon1, &fitted);
+            // Evaluated again with the residuals: only the levels that are fitted pay for them.
+            choice.error = fitKnotPositions(rho, choice.remesh, options.fitting, &fitted, epsilon1);
             choice.fittingRounds = fitted.roundsKept;
         }
         choice.errorPerLevel.push_back(choice.error.maxError);

@@ -36,7 +36,8 @@ struct Remesh {
     std::vector<BasePoint> knots;
     std::vector<double>
         splitParameter; // λ of each new vertex along parents[0] → parents[1]; 0 for base vertices
-    TriangleMesh mesh;  // M^J: positions ρ(x_i^J), faces of level J
+    TriangleMesh
+        mesh; // M^J: positions ρ(x_i^J) (moved off them where KnotFitting.h fitted them), faces of level J
 
     int level() const { return connectivity.levels(); }
 };
