@@ -477,9 +477,14 @@ void LodDecoder::writeNormals(float* out) const {
 
 bool LodDecoder::writeMorphPositions(double t, float* out) const {
     if (morphFrom_.size() != positions_.size() || positions_.empty()) return false;
+    // The ends are the two surfaces exactly, also where a hostile file makes one of them
+    // non-finite (0·∞ would turn the other end into NaN).
     const double s = 1 - t;
     for (std::size_t v = 0; v < positions_.size(); ++v)
-        for (int a = 0; a < 3; ++a) *out++ = float(s * morphFrom_[v][a] + t * positions_[v][a]);
+        for (int a = 0; a < 3; ++a)
+            *out++ = float(t == 1   ? positions_[v][a]
+                           : t == 0 ? morphFrom_[v][a]
+                                    : s * morphFrom_[v][a] + t * positions_[v][a]);
     return true;
 }
 
