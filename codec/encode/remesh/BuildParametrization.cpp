@@ -58,10 +58,6 @@ void checkBaseTopology(const TriangleMesh& base, const TriangleMesh& mesh) {
                        " and " + std::to_string(m.components.size()));
 }
 
-// The sheets of the cut mesh (its components) one by one, so that a sheet the tiling cannot
-// serve, or one coarser than its tiles (a facet of a few triangles), is its own base complex
-// without the others being so; their parametrizations joined over the cut mesh's vertex ids
-// (M' vertices past them appended).
 // The counts and times of a tiled sheet's build, added to the whole's.
 void addSheetStats(const BaseComplexStats& sheet, BaseComplexStats& s) {
     s.tiles += sheet.tiles;
@@ -87,6 +83,10 @@ struct SheetBuild {
     std::uint32_t sheets = 0, trivialSheets = 0, polygonSheets = 0;
 };
 
+// The sheets of the cut mesh (its components) one by one, so that a sheet the tiling cannot
+// serve, or one coarser than its tiles (a facet of a few triangles), is its own base complex
+// without the others being so; their parametrizations joined over the cut mesh's vertex ids
+// (M' vertices past them appended).
 SheetBuild buildSheets(const TriangleMesh& cutMesh, const std::vector<VertexId>& corners,
                        const BaseComplexOptions& onCut, BaseComplexStats& s) {
     SheetBuild out;

@@ -273,13 +273,13 @@ RemeshResult remeshOnce(const TriangleMesh& cleaned, const RemeshOptions& option
         std::optional<Remesh> met;
         RemeshErrorReport metError;
         int metFittingRounds = 0;
+        KnotFittingOptions loopFitting = options.fitting;
+        if (!options.refinement.fitKnots) loopFitting.maxRounds = 0;
         for (;;) {
             Remesh trial = resample(*queries, rr.targetLevel, options.resampling);
             // With fitKnots, the per-face errors that choose the splits are those of fitted knots:
             // a face that fitting brings within ε1 needs no split.
             std::vector<std::vector<KnotResidual>> residuals;
-            KnotFittingOptions loopFitting = options.fitting;
-            if (!options.refinement.fitKnots) loopFitting.maxRounds = 0;
             RemeshErrorReport report =
                 remeshError(*queries, trial, loopFitting.maxRounds > 0 ? &residuals : nullptr);
             KnotFittingReport fitted;
