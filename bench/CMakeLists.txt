@@ -11,3 +11,7 @@ add_executable(mrmesh_bench_peer_decode peer_decode.cpp)
 target_link_libraries(mrmesh_bench_peer_decode PRIVATE mrmesh_decode draco::draco_static)
 set_target_properties(mrmesh_bench_peer_decode PROPERTIES OUTPUT_NAME peer-decode
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+add_executable(mrmesh_bench_coefficient_coding coefficient_coding.cpp)
+target_link_libraries(mrmesh_bench_coefficient_coding PRIVATE mrmesh_decode)
+set_target_properties(mrmesh_bench_coefficient_coding PROPERTIES OUTPUT_NAME coefficient-coding
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -1,0 +1,87 @@
+// The binary range decoder of spec/FORMAT-v2.md §R. Safe for untrusted input: every byte
+// string decodes to some bit sequence with bounded work, bytes past the end read as 0, and
+// the two ways a string can be invalid (a first word no encoder writes, bytes the decoder
+// never reached) are reported by valid() and consumedExactly() rather than by undefined
+// behaviour. The hot path is inline: entropy decoding is most of a decoder's time per
+// coefficient.
+#pragma once
+
+#include "format/AdaptiveBit.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace mrmesh::format {
+
+class RangeDecoder {
+  public:
+    RangeDecoder(const std::uint8_t* data, std::size_t size);
+
+    // False when the first four bytes are FF FF FF FF: the code value must lie below the
+    // initial range, and every later step keeps it there (§R), so nothing else can break it.
+    bool valid() const { return valid_; }
+
+    int bit(AdaptiveBit& model) {
+        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) * model.zeroProbability;
+        int b;
+        if (code_ < bound) {
+            range_ = bound;
+            b = 0;
+        } else {
+            code_ -= bound;
+            range_ -= bound;
+            b = 1;
+        }
+        model.update(b);
+        normalize();
+        return b;
+    }
+
+    // A bit of probability one half that teaches no context (signs, low-order bits). It is the
+    // adaptive step with the probability fixed at 2^15, so the invariant code < range holds.
+    int bypass() {
+        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) << 15;
+        int b;
+        if (code_ < bound) {
+            range_ = bound;
+            b = 0;
+        } else {
+            code_ -= bound;
+            range_ -= bound;
+            b = 1;
+        }
+        normalize();
+        return b;
+    }
+
+    // n ≤ 32 bypass bits, most significant first.
+    std::uint32_t bypassBits(int n) {
+        std::uint32_t v = 0;
+        for (int i = 0; i < n; ++i) v = (v << 1) | std::uint32_t(bypass());
+        return v;
+    }
+
+    // After the last symbol: every byte of the string was needed (the decoder may have read
+    // zeros past its end, which an encoder drops). Trailing bytes make the string invalid.
+    bool consumedExactly() const { return valid_ && position_ >= size_; }
+
+    std::uint64_t position() const { return position_; } // bytes read, virtual zeros included
+
+  private:
+    void normalize() {
+        while (range_ < (1u << 24)) {
+            range_ <<= 8;
+            code_ = (code_ << 8) | next();
+        }
+    }
+    std::uint32_t next() { return position_ < size_ ? data_[position_++] : (++position_, 0u); }
+
+    const std::uint8_t* data_;
+    std::size_t size_;
+    std::uint64_t position_ = 0;
+    std::uint32_t range_ = 0xFFFFFFFFu;
+    std::uint32_t code_ = 0;
+    bool valid_ = true;
+};
+
+} // namespace mrmesh::format

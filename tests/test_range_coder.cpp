@@ -1,0 +1,175 @@
+// The binary range coder of spec/FORMAT-v2.md §R (format/RangeEncoder.h, RangeDecoder.h):
+// exact round trips, a code length measured against the models' own probabilities, the
+// flush's dropped zeros, and the decoder's behaviour on bytes no encoder wrote.
+#include "format/AdaptiveBit.h"
+#include "format/RangeDecoder.h"
+#include "format/RangeEncoder.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace mrmesh::format;
+
+namespace {
+
+struct Symbol {
+    int context; // -1: bypass
+    int bit;
+};
+
+// Bits from a few sources of different skew, interleaved the way a coefficient coder mixes
+// significance, magnitude and sign bits.
+std::vector<Symbol> mixedSymbols(std::uint32_t seed, std::size_t count) {
+    std::mt19937 rng(seed);
+    const double oneProbability[] = {0.02, 0.3, 0.5, 0.9, 0.999};
+    std::uniform_int_distribution<int> pick(-1, 4);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Symbol> symbols(count);
+    for (Symbol& s : symbols) {
+        s.context = pick(rng);
+        s.bit = u(rng) < (s.context < 0 ? 0.5 : oneProbability[s.context]);
+    }
+    return symbols;
+}
+
+std::vector<std::uint8_t> encode(const std::vector<Symbol>& symbols, double* idealBits = nullptr) {
+    RangeEncoder encoder;
+    AdaptiveBit models[5];
+    double bits = 0;
+    for (const Symbol& s : symbols) {
+        if (s.context < 0) {
+            encoder.bypass(s.bit);
+            bits += 1;
+        } else {
+            const double p0 = models[s.context].zeroProbability / 65536.0;
+            bits -= std::log2(s.bit ? 1 - p0 : p0);
+            encoder.bit(models[s.context], s.bit);
+        }
+    }
+    if (idealBits) *idealBits = bits;
+    return encoder.finish();
+}
+
+// Decodes symbols.size() symbols with the same context sequence; true when every bit matches.
+bool decodesTo(const std::vector<std::uint8_t>& bytes, const std::vector<Symbol>& symbols,
+               RangeDecoder* after = nullptr) {
+    RangeDecoder decoder(bytes.data(), bytes.size());
+    AdaptiveBit models[5];
+    bool same = true;
+    for (const Symbol& s : symbols) {
+        const int b = s.context < 0 ? decoder.bypass() : decoder.bit(models[s.context]);
+        same = same && b == s.bit;
+    }
+    if (after) *after = decoder;
+    return same;
+}
+
+} // namespace
+
+TEST_CASE("rangeCoderRoundTripsMixedContexts") {
+    for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+        const std::vector<Symbol> symbols = mixedSymbols(seed, seed * 997);
+        const std::vector<std::uint8_t> bytes = encode(symbols);
+        RangeDecoder decoder(nullptr, 0);
+        CHECK(decodesTo(bytes, symbols, &decoder));
+        CHECK(decoder.valid());
+        CHECK(decoder.consumedExactly());
+    }
+}
+
+TEST_CASE("rangeCoderCostsTheModelsCodeLengthPlusAtMostFourBytes") {
+    // The ideal length is the sum of -log2 of the probability the models gave each bit; the
+    // range coder's rounding of the interval costs a fraction of a percent on top.
+    for (std::uint32_t seed : {7u, 8u, 9u}) {
+        const std::vector<Symbol> symbols = mixedSymbols(seed, 200000);
+        double ideal = 0;
+        const std::vector<std::uint8_t> bytes = encode(symbols, &ideal);
+        CHECK(double(bytes.size()) <= ideal / 8 * 1.002 + 4);
+        CHECK(double(bytes.size()) >= ideal / 8 * 0.99);
+    }
+}
+
+TEST_CASE("rangeCoderEncodesNoSymbolsAsZeroBytes") {
+    RangeEncoder encoder;
+    CHECK(encoder.finish().empty());
+    RangeDecoder decoder(nullptr, 0);
+    CHECK(decoder.valid());
+    CHECK(decoder.consumedExactly());
+}
+
+TEST_CASE("rangeCoderDropsTheZerosTheDecoderReadsPastTheEnd") {
+    // A run of likely zeros keeps the interval's low end at 0, so the whole stream is zeros
+    // and nothing needs to be written.
+    std::vector<Symbol> zeros(5000, Symbol{0, 0});
+    CHECK(encode(zeros).empty());
+    for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+        const std::vector<Symbol> symbols = mixedSymbols(seed, 1 + seed % 37);
+        const std::vector<std::uint8_t> bytes = encode(symbols);
+        if (!bytes.empty()) CHECK(bytes.back() != 0);
+        CHECK(bytes.size() <= 1 + 37 / 4 + 4);
+        CHECK(decodesTo(bytes, symbols));
+    }
+}
+
+TEST_CASE("rangeDecoderRejectsBytesPastItsLastRead") {
+    const std::vector<Symbol> symbols = mixedSymbols(3, 3000);
+    std::vector<std::uint8_t> bytes = encode(symbols);
+    RangeDecoder first(nullptr, 0);
+    REQUIRE(decodesTo(bytes, symbols, &first));
+    // Make the zeros it read past the end explicit: still the same stream, still exact.
+    bytes.resize(std::size_t(first.position()), 0);
+    RangeDecoder padded(nullptr, 0);
+    CHECK(decodesTo(bytes, symbols, &padded));
+    CHECK(padded.consumedExactly());
+    bytes.push_back(0x55);
+    RangeDecoder extra(nullptr, 0);
+    CHECK(decodesTo(bytes, symbols, &extra)); // the extra byte is never reached...
+    CHECK_FALSE(extra.consumedExactly());     // ...which is what makes it invalid
+}
+
+TEST_CASE("rangeDecoderRejectsAFirstWordOfAllOnes") {
+    const std::uint8_t ones[] = {0xFF, 0xFF, 0xFF, 0xFF, 0x12};
+    RangeDecoder decoder(ones, sizeof ones);
+    CHECK_FALSE(decoder.valid());
+    CHECK_FALSE(decoder.consumedExactly());
+    const std::uint8_t almost[] = {0xFF, 0xFF, 0xFF, 0xFE};
+    CHECK(RangeDecoder(almost, sizeof almost).valid());
+}
+
+TEST_CASE("rangeDecoderDecodesHostileBytesWithBoundedWork") {
+    // Any byte string is some bit sequence: decoding a fixed number of symbols from random
+    // bytes reads at most a few bytes per symbol and never outside the string (run under ASan
+    // and UBSan by the sanitizer job).
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 300; ++trial) {
+        std::vector<std::uint8_t> bytes(std::size_t(rng() % 64));
+        for (auto& b : bytes) b = std::uint8_t(rng());
+        RangeDecoder decoder(bytes.data(), bytes.size());
+        AdaptiveBit models[3];
+        int ones = 0;
+        for (int i = 0; i < 2000; ++i) ones += i % 4 == 3 ? decoder.bypass() : decoder.bit(models[i % 3]);
+        CHECK(ones <= 2000);
+        CHECK(decoder.position() <= 4 + 3 * 2000);
+    }
+}
+
+TEST_CASE("adaptiveBitKeepsBothIntervalsNonEmpty") {
+    for (int bit : {0, 1}) {
+        AdaptiveBit model;
+        for (int i = 0; i < 100000; ++i) model.update(bit);
+        CHECK(model.zeroProbability >= 63);
+        CHECK(model.zeroProbability <= 65473);
+    }
+    // The first step is the Krichevsky-Trofimov estimate after one bit: 3/4.
+    AdaptiveBit model;
+    model.update(0);
+    CHECK(model.zeroProbability == 49152);
+    CHECK(AdaptiveBit::shiftFor(0) == 1);
+    CHECK(AdaptiveBit::shiftFor(1) == 2);
+    CHECK(AdaptiveBit::shiftFor(30) == 5);
+    CHECK(AdaptiveBit::shiftFor(31) == 6);
+    CHECK(AdaptiveBit::shiftFor(255) == 6);
+}
