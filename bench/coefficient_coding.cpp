@@ -13,9 +13,11 @@
 //   sig+frame  the same with the vector in the edge's local frame (normal of K^j's surface at
 //              the edge, the edge direction, their cross product), contexts per component.
 // Usage: coefficient-coding FILE.mrm...; prints one JSON object per file.
+//        coefficient-coding --base-seed OUT FILE.mrm: a fuzz seed of FILE's base complex.
 #include "codec/decode/SubdivisionHierarchy.h"
 #include "codec/decode/Synthesis.h"
 #include "format/AdaptiveBit.h"
+#include "format/BaseComplexCoding.h"
 #include "format/ChunkLayout.h"
 #include "format/MrmReader.h"
 #include "format/RangeEncoder.h"
@@ -26,6 +28,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <string>
 #include <vector>
 
 using namespace mrmesh;
@@ -130,6 +133,26 @@ std::size_t codeScheme(const decode::SubdivisionHierarchy& h,
 } // namespace
 
 int main(int argc, char** argv) {
+    // --base-seed OUT FILE.mrm: writes FILE's base complex as a seed of fuzz/fuzz_base_complex.cpp
+    // (counts as two u16, then the §R.3 code), for scripts/fuzz-corpus.sh.
+    if (argc == 4 && std::string(argv[1]) == "--base-seed") {
+        std::ifstream in(argv[3], std::ios::binary);
+        std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+        format::MrmFile f;
+        std::vector<std::uint8_t> code;
+        format::BaseComplexOrder order;
+        if (!format::readMrm(bytes.data(), bytes.size(), f).ok() || f.base.positions.size() > 4095 ||
+            f.base.faces.size() > 8192 || !format::encodeBaseComplex(f.base, code, order).ok())
+            return 1;
+        const std::uint32_t m = std::uint32_t(f.base.positions.size()) - 3,
+                            r = std::uint32_t(f.base.faces.size()) - 1;
+        std::ofstream out(argv[2], std::ios::binary);
+        const std::uint8_t counts[4] = {std::uint8_t(m), std::uint8_t(m >> 8), std::uint8_t(r),
+                                        std::uint8_t(r >> 8)};
+        out.write(reinterpret_cast<const char*>(counts), 4);
+        out.write(reinterpret_cast<const char*>(code.data()), std::streamsize(code.size()));
+        return out ? 0 : 1;
+    }
     for (int a = 1; a < argc; ++a) {
         std::ifstream in(argv[a], std::ios::binary);
         std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
@@ -143,7 +166,12 @@ int main(int argc, char** argv) {
         std::vector<decode::Face> faces(f.base.faces.begin(), f.base.faces.end());
         if (!decode::buildSubdivisionHierarchy(faces, f.header.baseVertexCount, J, 1ull << 30, h).ok())
             return 1;
-        std::size_t segmBytes = 0, segmChunks = 0;
+        std::size_t segmBytes = 0, segmChunks = 0, baseChunkBytes = 0;
+        for (const auto& c : f.chunks)
+            if (c.type == "BASE") baseChunkBytes = c.bytes;
+        std::vector<std::uint8_t> baseCode;
+        format::BaseComplexOrder baseOrder;
+        if (!format::encodeBaseComplex(f.base, baseCode, baseOrder).ok()) return 1;
         for (const auto& c : f.chunks)
             if (c.type == "SEGM") segmBytes += c.bytes, ++segmChunks;
         std::vector<std::map<std::uint32_t, Vec3>> byLevel(J);
@@ -230,11 +258,18 @@ int main(int argc, char** argv) {
             "{\"file\": \"%s\", \"bytes\": %zu, \"levels\": %d, \"coefficients\": %zu, \"segm_chunks\": %zu, "
             "\"segm_bytes\": %zu, \"sig_xyz_bytes\": %zu, \"sig_frame_bytes\": %zu, "
             "\"sig_base_frame_bytes\": %zu, "
-            "\"normal_energy_share\": %.3f, \"frame_bytes_significance\": %.0f, "
+            "\"normal_energy_share\": %.3f, \"base_chunk_bytes\": %zu, \"base_range_coded_bytes\": %zu, "
+            "\"base_step_bits\": %.2f, "
+            "\"frame_bytes_significance\": %.0f, "
             "\"frame_bytes_normal\": %.0f, \"frame_bytes_tangents\": %.0f, \"frame_bytes_signs\": %.0f}\n",
             argv[a], bytes.size(), J, count, segmChunks, segmBytes, xyz, framed, baseFramed,
-            total > 0 ? normalShare / total : 0.0, l.significance / 8, l.magnitude[0] / 8,
-            (l.magnitude[1] + l.magnitude[2]) / 8, (l.sign[0] + l.sign[1] + l.sign[2]) / 8);
+            total > 0 ? normalShare / total : 0.0, baseChunkBytes, baseCode.size(),
+            std::log2(
+                std::max({f.header.boxMax[0] - f.header.boxMin[0], f.header.boxMax[1] - f.header.boxMin[1],
+                          f.header.boxMax[2] - f.header.boxMin[2]}) /
+                f.header.baseStep),
+            l.significance / 8, l.magnitude[0] / 8, (l.magnitude[1] + l.magnitude[2]) / 8,
+            (l.sign[0] + l.sign[1] + l.sign[2]) / 8);
     }
     return 0;
 }

@@ -61,9 +61,14 @@ class RangeDecoder {
         return v;
     }
 
-    // After the last symbol: every byte of the string was needed (the decoder may have read
-    // zeros past its end, which an encoder drops). Trailing bytes make the string invalid.
-    bool consumedExactly() const { return valid_ && position_ >= size_; }
+    // After the last symbol: every byte of the string was needed, and the decoder read at most
+    // the four zeros past its end that an encoder may leave out. Anything else is a string that
+    // was cut short or has trailing bytes.
+    bool consumedExactly() const { return valid_ && position_ >= size_ && !overrun(); }
+
+    // More than four bytes read past the end: no encoder wrote this string, so a caller decoding a
+    // long structure can stop early instead of decoding zeros.
+    bool overrun() const { return position_ > std::uint64_t(size_) + 4; }
 
     std::uint64_t position() const { return position_; } // bytes read, virtual zeros included
 

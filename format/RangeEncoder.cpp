@@ -32,7 +32,8 @@ std::vector<std::uint8_t> RangeEncoder::finish() {
     // k + 1 shifts move the k significant bytes and the first zero one through held_, which
     // releases everything before that zero.
     for (int i = 0; i <= k; ++i) shiftLow();
-    while (!out_.empty() && out_.back() == 0) out_.pop_back();
+    // The decoder reads 4 + shifts_ bytes; it may read at most four of them past the end.
+    while (out_.size() > shifts_ && out_.back() == 0) out_.pop_back();
     return std::move(out_);
 }
 

@@ -2,7 +2,8 @@
 // propagated through a held byte and a run of pending 0xFF bytes, and finish() writes only
 // as many bytes as the decoder needs to land in the final interval: it picks the point of the
 // interval with the most trailing zero bytes and drops them, since the decoder reads zeros
-// past the end. An empty symbol sequence is zero bytes.
+// past the end, but never more than the four the decoder may read past the end (§R). An
+// empty symbol sequence is zero bytes.
 #pragma once
 
 #include "format/AdaptiveBit.h"
@@ -46,6 +47,7 @@ class RangeEncoder {
     void normalize() {
         while (range_ < (1u << 24)) {
             range_ <<= 8;
+            ++shifts_;
             shiftLow();
         }
     }
@@ -56,6 +58,7 @@ class RangeEncoder {
     std::uint8_t held_ = 0;       // the last byte out of low_, not yet final (a carry may reach it)
     bool holding_ = false;        // false until the first byte leaves low_
     std::uint64_t pendingFF_ = 0; // 0xFF bytes after held_, which a carry would turn into 0x00
+    std::uint64_t shifts_ = 0;    // normalization shifts: the decoder reads 4 + shifts_ bytes in all
     std::vector<std::uint8_t> out_;
 };
 

@@ -9,7 +9,8 @@
 # triangle strips and a non-keyword header line, OFF comments and colours, OBJ relative
 # indices and polygons, ASCII STL).
 #
-#   scripts/fuzz-corpus.sh [BUILD_DIR]   (default: build; needs BUILD_DIR/mrmesh and python3)
+#   scripts/fuzz-corpus.sh [BUILD_DIR]   (default: build; needs BUILD_DIR/mrmesh,
+#                                         BUILD_DIR/bench/coefficient-coding and python3)
 #
 # Seeds are kept small (≤ 64 KB each) so that the committed corpus stays a few hundred KB and
 # libFuzzer's mutations stay fast. The old corpus of every target is replaced; fuzz/crashes/
@@ -25,7 +26,7 @@ max_seed=65536
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 corpus="$root/fuzz/corpus"
-targets=(mrm_header mrm_decode mrm_stream import_obj import_ply import_off
+targets=(mrm_header mrm_decode mrm_stream base_complex import_obj import_ply import_off
          import_stl import_gltf import_drc)
 for t in "${targets[@]}"; do rm -rf "${corpus:?}/$t"; mkdir -p "$corpus/$t"; done
 
@@ -108,6 +109,12 @@ if len(ends) > 2:
     open(stem + ".cut.mrm", "wb").write(data[:(ends[1] + ends[2]) // 2])
 PY
 done
+# Base complex seeds: each file's K0 in the range-coded form of spec/FORMAT-v2.md §R.3
+# (fuzz/fuzz_base_complex.cpp), written by the bench tool that measures it.
+for f in cat_1 cat_2 spot_1 spot_05; do
+  "$root/${1:-build}/bench/coefficient-coding" --base-seed "$corpus/base_complex/$f.base" "$work/$f.mrm"
+done
+
 # Stream seeds: 2 control bytes (fuzz/fuzz_mrm_stream.cpp: the piece sizes' seed) before the file.
 for f in "$corpus"/mrm_header/*.mrm; do
   printf '\x5a\x13' | cat - "$f" >"$corpus/mrm_stream/$(basename "$f")"

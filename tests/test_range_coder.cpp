@@ -101,16 +101,26 @@ TEST_CASE("rangeCoderEncodesNoSymbolsAsZeroBytes") {
 }
 
 TEST_CASE("rangeCoderDropsTheZerosTheDecoderReadsPastTheEnd") {
-    // A run of likely zeros keeps the interval's low end at 0, so the whole stream is zeros
-    // and nothing needs to be written.
+    // A run of likely zeros keeps the interval's low end at 0, so the whole stream is zeros:
+    // only those the decoder would otherwise read more than four bytes past the end are kept.
     std::vector<Symbol> zeros(5000, Symbol{0, 0});
-    CHECK(encode(zeros).empty());
+    const std::vector<std::uint8_t> zeroBytes = encode(zeros);
+    for (std::uint8_t b : zeroBytes) CHECK(b == 0);
+    RangeDecoder decodedZeros(nullptr, 0);
+    CHECK(decodesTo(zeroBytes, zeros, &decodedZeros));
+    CHECK(decodedZeros.consumedExactly());
+    CHECK(decodedZeros.position() == zeroBytes.size() + 4);
+    std::vector<Symbol> few(3, Symbol{0, 0});
+    CHECK(encode(few).empty());
     for (std::uint32_t seed = 1; seed <= 200; ++seed) {
         const std::vector<Symbol> symbols = mixedSymbols(seed, 1 + seed % 37);
         const std::vector<std::uint8_t> bytes = encode(symbols);
-        if (!bytes.empty()) CHECK(bytes.back() != 0);
         CHECK(bytes.size() <= 1 + 37 / 4 + 4);
-        CHECK(decodesTo(bytes, symbols));
+        RangeDecoder decoder(nullptr, 0);
+        CHECK(decodesTo(bytes, symbols, &decoder));
+        CHECK(decoder.consumedExactly());
+        // A trailing zero is kept only where the decoder would otherwise read past its limit.
+        if (!bytes.empty() && bytes.back() == 0) CHECK(decoder.position() == bytes.size() + 4);
     }
 }
 
@@ -128,6 +138,17 @@ TEST_CASE("rangeDecoderRejectsBytesPastItsLastRead") {
     RangeDecoder extra(nullptr, 0);
     CHECK(decodesTo(bytes, symbols, &extra)); // the extra byte is never reached...
     CHECK_FALSE(extra.consumedExactly());     // ...which is what makes it invalid
+}
+
+TEST_CASE("rangeDecoderRejectsAStringCutShort") {
+    const std::vector<Symbol> symbols = mixedSymbols(5, 4000);
+    std::vector<std::uint8_t> bytes = encode(symbols);
+    REQUIRE(bytes.size() > 100);
+    bytes.erase(bytes.end() - 40, bytes.end());
+    RangeDecoder decoder(nullptr, 0);
+    decodesTo(bytes, symbols, &decoder);
+    CHECK(decoder.overrun());
+    CHECK_FALSE(decoder.consumedExactly());
 }
 
 TEST_CASE("rangeDecoderRejectsAFirstWordOfAllOnes") {
