@@ -1,6 +1,7 @@
 // Stage order and timing of the encoder; each stage lives in its own file.
 #include "codec/encode/EncodeMesh.h"
 
+#include "codec/encode/compress/CodedBaseOrder.h"
 #include "codec/encode/compress/WaveletAnalysis.h"
 #include "format/MrmWriter.h"
 #include "mesh/Error.h"
@@ -24,10 +25,16 @@ EncodeResult encodeMesh(const TriangleMesh& cleaned, const EncodeOptions& option
     r.remesh = remeshMesh(cleaned, options.remesh, onStage);
     r.seconds["remesh"] = r.remesh.seconds.at("total");
 
-    const decode::SubdivisionHierarchy& h = r.remesh.remesh.connectivity.hierarchy;
-    std::vector<decode::Vec3d> positions;
-    positions.reserve(r.remesh.remesh.mesh.positions.size());
-    for (const Vec3& p : r.remesh.remesh.mesh.positions) positions.push_back({p.x, p.y, p.z});
+    std::vector<decode::Vec3d> remeshPositions;
+    remeshPositions.reserve(r.remesh.remesh.mesh.positions.size());
+    for (const Vec3& p : r.remesh.remesh.mesh.positions) remeshPositions.push_back({p.x, p.y, p.z});
+    // The file's numbering from here on (r.remesh keeps the remesher's): K⁰ in the order its
+    // traversal code meets it, every level and M^J's vertices with it.
+    RenumberedRemesh coded =
+        renumberToCodedBaseOrder(r.remesh.remesh.connectivity.hierarchy, remeshPositions);
+    remeshPositions = {};
+    const decode::SubdivisionHierarchy& h = coded.hierarchy;
+    std::vector<decode::Vec3d>& positions = coded.positions;
 
     stage("wavelet analysis");
     auto t = Clock::now();
