@@ -71,8 +71,8 @@ template <typename T> py::array_t<T> ownedArray(std::vector<T>&& values, std::si
 py::tuple encodeArrays(py::array_t<double, py::array::c_style | py::array::forcecast> vertices,
                        py::array_t<std::uint32_t, py::array::c_style> faces, const std::string& eps1,
                        const std::string& eps2, const std::string& wavelet, const std::string& sampling,
-                       int maxLevel, const std::string& featureAngle, const std::string& name,
-                       py::object progress) {
+                       int maxLevel, const std::string& featureAngle, const std::string& knots,
+                       const std::string& name, py::object progress) {
     if (vertices.ndim() != 2 || vertices.shape(1) != 3 || faces.ndim() != 2 || faces.shape(1) != 3)
         throw py::value_error("vertices and faces must be (n, 3) and (m, 3) arrays");
     EncoderOptions options;
@@ -82,6 +82,7 @@ py::tuple encodeArrays(py::array_t<double, py::array::c_style | py::array::force
         options.wavelet = parseWavelet(wavelet, "wavelet");
         options.sampling = parseSampling(sampling, "sampling");
         options.featureAngleDegrees = parseFeatureAngle(featureAngle, "feature_angle");
+        options.fitKnots = parseKnotFitting(knots, "knots");
     } catch (const Error& e) {
         raise(e);
     }
@@ -193,7 +194,7 @@ PYBIND11_MODULE(_mrmesh, m) {
     m.attr("__version__") = MRMESH_VERSION_STRING;
     m.def("encode", &encodeArrays, py::arg("vertices"), py::arg("faces"), py::arg("eps1"), py::arg("eps2"),
           py::arg("wavelet"), py::arg("sampling"), py::arg("max_level"), py::arg("feature_angle"),
-          py::arg("name"), py::arg("progress"));
+          py::arg("knots"), py::arg("name"), py::arg("progress"));
     m.def("decode", &decodeBytes, py::arg("data"), py::arg("tolerance"), py::arg("faces"), py::arg("level"),
           py::arg("bytes"), py::arg("uniform"));
     m.def("info_json", &infoJsonText, py::arg("data"));

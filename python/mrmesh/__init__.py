@@ -71,7 +71,7 @@ def _face_array(faces):
 
 
 def encode(vertices, faces, eps1="0.5%", eps2="0.7%", *, wavelet="lifted", sampling="hybrid",
-           max_level=7, feature_angle="off", name="", progress=None, return_stats=False):
+           max_level=7, feature_angle="off", knots="fit", name="", progress=None, return_stats=False):
     """Encode a triangle mesh as .mrm bytes, as `mrmesh encode` does (same bytes for the same
     mesh, options and name).
 
@@ -79,7 +79,9 @@ def encode(vertices, faces, eps1="0.5%", eps2="0.7%", *, wavelet="lifted", sampl
     is cleaned first (welded, repaired, oriented), as the CLI cleans it.
     eps1, eps2: remeshing and compression tolerances (number: absolute; "0.5%": of the diagonal).
     wavelet: "lifted" or "lazy"; sampling: "hybrid", "param" or "geom"; max_level: 0..12;
-    feature_angle: "off" or degrees in (0, 180); name: stored in the file.
+    feature_angle: "off" or degrees in (0, 180); knots: "fit" (the remesh's vertices may leave
+    the surface where that lowers the exact error) or "interpolate" (every vertex on the input
+    surface, as Eck et al. place them); name: stored in the file.
     progress: called with each stage's name as it starts; returning False cancels
     (RuntimeError). Ctrl-C also cancels at the next stage.
     return_stats: also return the dict `mrmesh encode --stats` writes (without "input" and
@@ -91,7 +93,7 @@ def encode(vertices, faces, eps1="0.5%", eps2="0.7%", *, wavelet="lifted", sampl
         raise TypeError(f"max_level must be an integer, not {type(max_level).__name__}")
     angle = feature_angle if isinstance(feature_angle, str) else _length(feature_angle, "feature_angle")
     data, stats = _mrmesh.encode(v, f, _length(eps1, "eps1"), _length(eps2, "eps2"), str(wavelet),
-                                 str(sampling), int(max_level), angle, str(name), progress)
+                                 str(sampling), int(max_level), angle, str(knots), str(name), progress)
     return (data, _json.loads(stats)) if return_stats else data
 
 

@@ -102,6 +102,7 @@ def test_a_repairable_non_manifold_vertex_encodes_as_the_cli_encodes_it(tmp_path
     ("sampling", "random", ["--sampling", "random"]),
     ("max_level", 13, ["--max-level", "13"]),
     ("feature_angle", "200", ["--feature-angle", "200"]),
+    ("knots", "spline", ["--knots", "spline"]),
 ])
 def test_bad_options_say_what_the_cli_says(cat, tmp_path, option, value, cli):
     expected = cli_error("encode", CAT, str(tmp_path / "out.mrm"), *cli)

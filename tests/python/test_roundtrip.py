@@ -78,6 +78,8 @@ def test_options_reach_the_encoder(cat):
     assert lazy["wavelet"] == "lazy" and lazy["levels"] <= 6
     named = mrmesh.info(mrmesh.encode(vertices, faces, **EPS, name="kitty"))
     assert named["name"] == "kitty"
+    interpolated, stats = mrmesh.encode(vertices, faces, **EPS, knots="interpolate", return_stats=True)
+    assert stats["knot_fitting_rounds"] == 0
     stages = []
     mrmesh.encode(vertices, faces, **EPS, progress=stages.append)
     assert stages[0] == "cleaning" and "wavelet analysis" in stages and len(stages) >= 5
