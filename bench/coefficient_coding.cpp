@@ -12,6 +12,8 @@
 //              then each of x, y, z as an adaptive Exp-Golomb magnitude and a bypass sign.
 //   sig+frame  the same with the vector in the edge's local frame (normal of K^j's surface at
 //              the edge, the edge direction, their cross product), contexts per component.
+//   tangent_steps  the K0 frame with the tangential components at 1, 2, 4, 8 times the step:
+//              bytes, and how far the decoded vertices move (in all, and along the normals).
 // Usage: coefficient-coding FILE.mrm...; prints one JSON object per file.
 //        coefficient-coding --base-seed OUT FILE.mrm: a fuzz seed of FILE's base complex.
 #include "codec/decode/SubdivisionHierarchy.h"
@@ -87,7 +89,8 @@ struct LevelModels {
 std::size_t codeScheme(const decode::SubdivisionHierarchy& h,
                        const std::vector<std::map<std::uint32_t, Vec3>>& byLevel,
                        const std::vector<std::vector<Vec3>>& framesPerLevel, bool inFrame, double step,
-                       Ledger& ledger) {
+                       Ledger& ledger, double tangentialFactor = 1,
+                       std::vector<std::vector<Vec3>>* reconstructed = nullptr) {
     format::RangeEncoder rc;
     std::vector<LevelModels> models(std::min<std::size_t>(byLevel.size(), 4) + 1);
     std::vector<std::uint8_t> parentSignificant, significant;
@@ -119,8 +122,13 @@ std::size_t codeScheme(const decode::SubdivisionHierarchy& h,
             if (inFrame) {
                 const Vec3* f = &framesPerLevel[j][3 * std::size_t(e)];
                 const Vec3 w = {v[0] * step, v[1] * step, v[2] * step};
-                v = {std::round(dot(w, f[0]) / step), std::round(dot(w, f[1]) / step),
-                     std::round(dot(w, f[2]) / step)};
+                const double t = tangentialFactor * step;
+                v = {std::round(dot(w, f[0]) / step), std::round(dot(w, f[1]) / t),
+                     std::round(dot(w, f[2]) / t)};
+                if (reconstructed)
+                    for (int k = 0; k < 3; ++k)
+                        (*reconstructed)[j][e][k] =
+                            v[0] * step * f[0][k] + v[1] * t * f[1][k] + v[2] * t * f[2][k];
             }
             for (int c = 0; c < 3; ++c)
                 m.component[c].code(rc, std::int64_t(v[c]), ledger.magnitude[c], ledger.sign[c]);
@@ -128,6 +136,13 @@ std::size_t codeScheme(const decode::SubdivisionHierarchy& h,
         parentSignificant.swap(significant);
     }
     return rc.finish().size();
+}
+
+// Positions of the finest level from K0's and one dense coefficient array per level.
+std::vector<Vec3> synthesizeAll(const decode::SubdivisionHierarchy& h, format::Wavelet wavelet,
+                                std::vector<Vec3> c, const std::vector<std::vector<Vec3>>& w) {
+    for (int j = 0; j < int(w.size()); ++j) decode::synthesizeLevel(h, j, wavelet, w[j], c);
+    return c;
 }
 
 } // namespace
@@ -254,6 +269,48 @@ int main(int argc, char** argv) {
         const Ledger& l = frameLedger;
         Ledger baseLedger;
         const std::size_t baseFramed = codeScheme(h, byLevel, baseFrames, true, step, baseLedger);
+        // Tangential components at a coarser step, in the frame from K0: bytes, and what the
+        // decoded surface moves against the file's own decode, at its vertices (what the stored
+        // bound charges) and along the vertex normals (what the surface moves, to first order).
+        std::vector<std::vector<Vec3>> original(J);
+        for (int j = 0; j < J; ++j) {
+            original[j].assign(h.levels[j].edgeCount(), Vec3{0, 0, 0});
+            for (const auto& [e, q] : byLevel[j])
+                for (int k = 0; k < 3; ++k) original[j][e][k] = q[k] * f.header.levelStep[j];
+        }
+        std::vector<Vec3> base0(f.header.baseVertexCount);
+        for (std::size_t v = 0; v < base0.size(); ++v)
+            for (int k = 0; k < 3; ++k)
+                base0[v][k] = f.header.origin[k] + f.header.baseStep * double(f.base.positions[v][k]);
+        const std::vector<Vec3> reference = synthesizeAll(h, f.header.wavelet, base0, original);
+        std::vector<Vec3> vertexNormals(reference.size(), Vec3{0, 0, 0});
+        for (const decode::Face& t : h.levels[J].faces) {
+            const Vec3 fn =
+                cross(sub(reference[t[1]], reference[t[0]]), sub(reference[t[2]], reference[t[0]]));
+            for (std::uint32_t v : t)
+                for (int k = 0; k < 3; ++k) vertexNormals[v][k] += fn[k];
+        }
+        for (Vec3& n : vertexNormals) n = normalized(n);
+        std::string tangentSteps;
+        for (double factor : {1.0, 2.0, 4.0, 8.0}) {
+            std::vector<std::vector<Vec3>> w = original;
+            Ledger unused;
+            const std::size_t bytesAt = codeScheme(h, byLevel, baseFrames, true, step, unused, factor, &w);
+            const std::vector<Vec3> moved = synthesizeAll(h, f.header.wavelet, base0, w);
+            double vertexError = 0, normalError = 0;
+            for (std::size_t v = 0; v < moved.size(); ++v) {
+                const Vec3 d = sub(moved[v], reference[v]);
+                vertexError = std::max(vertexError, std::sqrt(dot(d, d)));
+                normalError = std::max(normalError, std::abs(dot(d, vertexNormals[v])));
+            }
+            char item[160];
+            std::snprintf(
+                item, sizeof item,
+                "%s{\"factor\": %g, \"bytes\": %zu, \"vertex_error\": %.4g, \"normal_error\": %.4g}",
+                tangentSteps.empty() ? "" : ", ", factor, bytesAt, vertexError, normalError);
+            tangentSteps += item;
+        }
+        const double lastBound = f.checkpoints.back().errorBound;
         std::printf(
             "{\"file\": \"%s\", \"bytes\": %zu, \"levels\": %d, \"coefficients\": %zu, \"segm_chunks\": %zu, "
             "\"segm_bytes\": %zu, \"sig_xyz_bytes\": %zu, \"sig_frame_bytes\": %zu, "
@@ -261,7 +318,8 @@ int main(int argc, char** argv) {
             "\"normal_energy_share\": %.3f, \"base_chunk_bytes\": %zu, \"base_range_coded_bytes\": %zu, "
             "\"base_step_bits\": %.2f, "
             "\"frame_bytes_significance\": %.0f, "
-            "\"frame_bytes_normal\": %.0f, \"frame_bytes_tangents\": %.0f, \"frame_bytes_signs\": %.0f}\n",
+            "\"frame_bytes_normal\": %.0f, \"frame_bytes_tangents\": %.0f, \"frame_bytes_signs\": %.0f, "
+            "\"last_bound\": %.4g, \"step\": %.4g, \"tangent_steps\": [%s]}\n",
             argv[a], bytes.size(), J, count, segmChunks, segmBytes, xyz, framed, baseFramed,
             total > 0 ? normalShare / total : 0.0, baseChunkBytes, baseCode.size(),
             std::log2(
@@ -269,7 +327,7 @@ int main(int argc, char** argv) {
                           f.header.boxMax[2] - f.header.boxMin[2]}) /
                 f.header.baseStep),
             l.significance / 8, l.magnitude[0] / 8, (l.magnitude[1] + l.magnitude[2]) / 8,
-            (l.sign[0] + l.sign[1] + l.sign[2]) / 8);
+            (l.sign[0] + l.sign[1] + l.sign[2]) / 8, lastBound, step, tangentSteps.c_str());
     }
     return 0;
 }
