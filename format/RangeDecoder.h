@@ -22,37 +22,14 @@ class RangeDecoder {
     bool valid() const { return valid_; }
 
     int bit(AdaptiveBit& model) {
-        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) * model.zeroProbability;
-        int b;
-        if (code_ < bound) {
-            range_ = bound;
-            b = 0;
-        } else {
-            code_ -= bound;
-            range_ -= bound;
-            b = 1;
-        }
+        const int b = split((range_ >> AdaptiveBit::kProbabilityBits) * model.zeroProbability);
         model.update(b);
-        normalize();
         return b;
     }
 
     // A bit of probability one half that teaches no context (signs, low-order bits). It is the
     // adaptive step with the probability fixed at 2^15, so the invariant code < range holds.
-    int bypass() {
-        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) << 15;
-        int b;
-        if (code_ < bound) {
-            range_ = bound;
-            b = 0;
-        } else {
-            code_ -= bound;
-            range_ -= bound;
-            b = 1;
-        }
-        normalize();
-        return b;
-    }
+    int bypass() { return split((range_ >> AdaptiveBit::kProbabilityBits) << 15); }
 
     // n ≤ 32 bypass bits, most significant first.
     std::uint32_t bypassBits(int n) {
@@ -73,6 +50,19 @@ class RangeDecoder {
     std::uint64_t position() const { return position_; } // bytes read, virtual zeros included
 
   private:
+    // The interval splits at `bound`: below it is a 0, above it a 1.
+    int split(std::uint32_t bound) {
+        int b = 0;
+        if (code_ < bound) {
+            range_ = bound;
+        } else {
+            code_ -= bound;
+            range_ -= bound;
+            b = 1;
+        }
+        normalize();
+        return b;
+    }
     void normalize() {
         while (range_ < (1u << 24)) {
             range_ <<= 8;

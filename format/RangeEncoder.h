@@ -16,26 +16,10 @@ namespace mrmesh::format {
 class RangeEncoder {
   public:
     void bit(AdaptiveBit& model, int b) {
-        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) * model.zeroProbability;
-        if (b) {
-            low_ += bound;
-            range_ -= bound;
-        } else {
-            range_ = bound;
-        }
+        split((range_ >> AdaptiveBit::kProbabilityBits) * model.zeroProbability, b);
         model.update(b);
-        normalize();
     }
-    void bypass(int b) {
-        const std::uint32_t bound = (range_ >> AdaptiveBit::kProbabilityBits) << 15;
-        if (b) {
-            low_ += bound;
-            range_ -= bound;
-        } else {
-            range_ = bound;
-        }
-        normalize();
-    }
+    void bypass(int b) { split((range_ >> AdaptiveBit::kProbabilityBits) << 15, b); }
     void bypassBits(std::uint32_t v, int n) {
         for (int i = n - 1; i >= 0; --i) bypass(int((v >> i) & 1u));
     }
@@ -44,6 +28,15 @@ class RangeEncoder {
     std::vector<std::uint8_t> finish();
 
   private:
+    void split(std::uint32_t bound, int b) {
+        if (b) {
+            low_ += bound;
+            range_ -= bound;
+        } else {
+            range_ = bound;
+        }
+        normalize();
+    }
     void normalize() {
         while (range_ < (1u << 24)) {
             range_ <<= 8;
