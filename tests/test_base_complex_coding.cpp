@@ -199,3 +199,22 @@ TEST_CASE("baseComplexDecoderOnHostileBytesGivesAValidComplexOrAnError") {
     const std::vector<std::uint8_t> tiny = {0x12, 0x34};
     CHECK(decodeAs(tiny, kMaxBaseVertices, kMaxBaseFaces).code == StatusCode::Invalid);
 }
+
+TEST_CASE("baseComplexCodeMatchesTheSpecsTestVector") {
+    // spec/FORMAT-v2.md §R.4, vector 2: a tetrahedron, m = r = 4.
+    const std::vector<std::uint8_t> expected = {0x8F, 0xF6, 0xE6, 0x43, 0x9D, 0xB1, 0xA4,
+                                                0xD8, 0x5C, 0xC0, 0x60, 0x80, 0x49};
+    BaseComplexChunk base;
+    base.faces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    base.positions = {{0, 0, 0}, {100, 0, 0}, {0, 100, 0}, {0, 0, 100}};
+    std::vector<std::uint8_t> bytes;
+    BaseComplexOrder order;
+    REQUIRE(encodeBaseComplex(base, bytes, order).ok());
+    CHECK(bytes == expected);
+    BaseComplexChunk decoded;
+    REQUIRE(decodeBaseComplex(expected.data(), expected.size(), 4, 4, decoded).ok());
+    const std::vector<std::array<std::uint32_t, 3>> faces = {{0, 1, 2}, {1, 0, 3}, {2, 1, 3}, {0, 2, 3}};
+    CHECK(std::equal(decoded.faces.begin(), decoded.faces.end(), faces.begin(), faces.end()));
+    CHECK(std::equal(decoded.positions.begin(), decoded.positions.end(), base.positions.begin(),
+                     base.positions.end()));
+}

@@ -194,3 +194,19 @@ TEST_CASE("adaptiveBitKeepsBothIntervalsNonEmpty") {
     CHECK(AdaptiveBit::shiftFor(31) == 6);
     CHECK(AdaptiveBit::shiftFor(255) == 6);
 }
+
+TEST_CASE("rangeCoderMatchesTheSpecsTestVector") {
+    // spec/FORMAT-v2.md §R.4, vector 1: 40 adaptive bits of one context, bit i = 1 iff
+    // i mod 3 = 0, then the bypass byte A5 most significant bit first.
+    const std::vector<std::uint8_t> expected = {0x89, 0x48, 0x36, 0x5E, 0xAD, 0xD4};
+    RangeEncoder encoder;
+    AdaptiveBit model;
+    for (int i = 0; i < 40; ++i) encoder.bit(model, i % 3 == 0);
+    encoder.bypassBits(0xA5, 8);
+    CHECK(encoder.finish() == expected);
+    RangeDecoder decoder(expected.data(), expected.size());
+    AdaptiveBit decoded;
+    for (int i = 0; i < 40; ++i) CHECK(decoder.bit(decoded) == int(i % 3 == 0));
+    CHECK(decoder.bypassBits(8) == 0xA5u);
+    CHECK(decoder.consumedExactly());
+}
