@@ -23,11 +23,7 @@ struct AdaptiveInteger {
     // |v| < 2^(kMaxLength - 1): callers code bounded fields (int32 positions and their residuals).
     void encode(RangeEncoder& rc, std::int64_t v) {
         const std::uint64_t m = v < 0 ? 0 - std::uint64_t(v) : std::uint64_t(v);
-        int n = 0;
-        while (n < 64 && (m >> n) != 0) ++n;
-        for (int i = 0; i < n; ++i) rc.bit(at(i), 1);
-        rc.bit(at(n), 0);
-        for (int i = n - 2; i >= 0; --i) rc.bypass(int((m >> i) & 1u));
+        encodeUnsigned(rc, m);
         if (m != 0) rc.bypass(v < 0);
     }
     void encodeUnsigned(RangeEncoder& rc, std::uint64_t m) {

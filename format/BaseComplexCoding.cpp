@@ -21,8 +21,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <new>
-#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
@@ -191,10 +189,8 @@ std::array<std::int64_t, 3> startPrediction(const Traversal& tr, const Face& f, 
     } else if (i == 1) {
         for (int c = 0; c < 3; ++c) p[c] = tr.positions[f[0]][c];
     } else {
-        for (int c = 0; c < 3; ++c) {
-            const std::int64_t sum = std::int64_t(tr.positions[f[0]][c]) + tr.positions[f[1]][c];
-            p[c] = sum >= 0 ? sum / 2 : -((-sum) / 2);
-        }
+        // Integer division truncates toward zero, as §R.3 says.
+        for (int c = 0; c < 3; ++c) p[c] = (std::int64_t(tr.positions[f[0]][c]) + tr.positions[f[1]][c]) / 2;
     }
     return p;
 }
@@ -366,30 +362,19 @@ Status decode(const std::uint8_t* data, std::size_t size, std::uint32_t m, std::
     return Status::success();
 }
 
-template <class F> Status guarded(F&& f) {
-    try {
-        return f();
-    } catch (const std::bad_alloc&) {
-        return Status::failure(StatusCode::LimitExceeded, "out of memory in the base complex");
-    } catch (const std::length_error&) {
-        return Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
-    } catch (...) {
-        return Status::failure(StatusCode::Invalid, "unexpected exception in the base complex");
-    }
-}
-
 } // namespace
 
 Status encodeBaseComplex(const BaseComplexChunk& base, std::vector<std::uint8_t>& out,
                          BaseComplexOrder& order) {
     out.clear();
-    return guarded([&] { return encode(base, out, order); });
+    return catchingExceptions("coding the base complex", [&] { return encode(base, out, order); });
 }
 
 Status decodeBaseComplex(const std::uint8_t* data, std::size_t size, std::uint32_t vertexCount,
                          std::uint32_t faceCount, BaseComplexChunk& out) {
     out = {};
-    return guarded([&] { return decode(data, size, vertexCount, faceCount, out); });
+    return catchingExceptions("decoding the base complex",
+                              [&] { return decode(data, size, vertexCount, faceCount, out); });
 }
 
 } // namespace mrmesh::format

@@ -506,27 +506,10 @@ std::optional<std::uint32_t> findRepeatedEdge(const Vector<Segment>& segments, s
     return std::nullopt;
 }
 
-namespace {
-
-// The reader's failures as Status: it throws only for memory.
-template <class F> Status guarded(F&& f) {
-    try {
-        return f();
-    } catch (const std::bad_alloc&) {
-        return Status::failure(StatusCode::LimitExceeded, "out of memory while reading");
-    } catch (const std::length_error&) {
-        return Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
-    } catch (...) {
-        return Status::failure(StatusCode::Invalid, "unexpected exception while reading");
-    }
-}
-
-} // namespace
-
 Status readMrm(const std::uint8_t* data, std::size_t size, MrmFile& out, const ReadOptions& options) {
     out = MrmFile{};
     if (data == nullptr && size != 0) return Status::failure(StatusCode::BadRequest, "null data");
-    const Status status = guarded([&] {
+    const Status status = catchingExceptions("reading", [&] {
         Reader reader(out, options);
         Status s = reader.advance(data, 0, size);
         return s.ok() ? reader.finish() : s;
@@ -554,7 +537,7 @@ Status MrmStreamReader::feed(const std::uint8_t* data, std::size_t size) {
     State& st = *state_;
     if (!st.status.ok()) return st.status;
     if (data == nullptr && size != 0) return Status::failure(StatusCode::BadRequest, "null data");
-    st.status = guarded([&] {
+    st.status = catchingExceptions("reading", [&] {
         // Bytes that complete no chunk are kept; parsed ones are dropped, so memory is the
         // decoded file plus at most one chunk in flight.
         const std::uint64_t before = st.reader.position();

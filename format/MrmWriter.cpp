@@ -254,18 +254,9 @@ Status write(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& 
 
 Status writeMrm(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& options) {
     out.clear();
-    try {
-        return write(file, out, options);
-    } catch (const std::bad_alloc&) {
-        out.clear();
-        return Status::failure(StatusCode::LimitExceeded, "out of memory while writing");
-    } catch (const std::length_error&) {
-        out.clear();
-        return Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
-    } catch (...) {
-        out.clear();
-        return Status::failure(StatusCode::Invalid, "unexpected exception while writing");
-    }
+    Status s = catchingExceptions("writing", [&] { return write(file, out, options); });
+    if (!s.ok()) out.clear();
+    return s;
 }
 
 } // namespace mrmesh::format

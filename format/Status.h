@@ -2,6 +2,8 @@
 // must not let exceptions escape.
 #pragma once
 
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -29,5 +31,20 @@ struct Status {
 };
 
 const char* statusCodeName(StatusCode code);
+
+// Runs f (which returns a Status) and turns what it throws into one: the core throws only for
+// memory, so that is LimitExceeded; anything else is a bug reported as Invalid, never an
+// exception across the API. `during` names the operation ("reading", "writing", ...).
+template <class F> Status catchingExceptions(const char* during, F&& f) {
+    try {
+        return f();
+    } catch (const std::bad_alloc&) {
+        return Status::failure(StatusCode::LimitExceeded, std::string("out of memory while ") + during);
+    } catch (const std::length_error&) {
+        return Status::failure(StatusCode::LimitExceeded, "a buffer would exceed the address space");
+    } catch (...) {
+        return Status::failure(StatusCode::Invalid, std::string("unexpected exception while ") + during);
+    }
+}
 
 } // namespace mrmesh::format

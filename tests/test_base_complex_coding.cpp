@@ -1,6 +1,7 @@
 // The range-coded base complex of spec/FORMAT-v2.md §R.3 (format/BaseComplexCoding.h): exact
 // round trips up to the stated renumbering on every kind of topology, the code's size on
 // shapes whose cost is known, and the decoder on strings no encoder wrote.
+#include "format/Allocation.h"
 #include "format/BaseComplexCoding.h"
 #include "format/BaseEdges.h"
 #include "support/Shapes.h"
@@ -195,9 +196,18 @@ TEST_CASE("baseComplexDecoderOnHostileBytesGivesAValidComplexOrAnError") {
         CHECK(buildBaseEdges(out.faces, m, edges).ok());
     }
     MESSAGE(decoded << " of 2000 random strings decoded to a valid complex");
-    // A claimed count far beyond what the bytes hold fails without first allocating for it.
+    // A claimed count far beyond what the bytes hold fails without first allocating for it:
+    // under a 1 MiB limit (2^24 faces would need hundreds of MiB) the error is the stream's,
+    // not the limit's.
     const std::vector<std::uint8_t> tiny = {0x12, 0x34};
-    CHECK(decodeAs(tiny, kMaxBaseVertices, kMaxBaseFaces).code == StatusCode::Invalid);
+    AllocationHook hook;
+    hook.limit = 1u << 20;
+    {
+        AllocationScope scope(&hook);
+        CHECK(decodeAs(tiny, kMaxBaseVertices, kMaxBaseFaces).code == StatusCode::Invalid);
+    }
+    CHECK(hook.refused == 0);
+    CHECK(hook.peak < hook.limit);
 }
 
 TEST_CASE("baseComplexCodeMatchesTheSpecsTestVector") {

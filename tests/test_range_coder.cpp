@@ -161,19 +161,23 @@ TEST_CASE("rangeDecoderRejectsAFirstWordOfAllOnes") {
 }
 
 TEST_CASE("rangeDecoderDecodesHostileBytesWithBoundedWork") {
-    // Any byte string is some bit sequence: decoding a fixed number of symbols from random
-    // bytes reads at most a few bytes per symbol and never outside the string (run under ASan
-    // and UBSan by the sanitizer job).
+    // Any byte string is some bit sequence, a function of the bytes alone, and each symbol
+    // reads at most two bytes: after a step the range is at least 256 · 63 > 2^13, which two
+    // shifts lift past 2^24 (run under ASan and UBSan by the sanitizer job).
     std::mt19937 rng(11);
     for (int trial = 0; trial < 300; ++trial) {
         std::vector<std::uint8_t> bytes(std::size_t(rng() % 64));
         for (auto& b : bytes) b = std::uint8_t(rng());
-        RangeDecoder decoder(bytes.data(), bytes.size());
-        AdaptiveBit models[3];
-        int ones = 0;
-        for (int i = 0; i < 2000; ++i) ones += i % 4 == 3 ? decoder.bypass() : decoder.bit(models[i % 3]);
-        CHECK(ones <= 2000);
-        CHECK(decoder.position() <= 4 + 3 * 2000);
+        RangeDecoder first(bytes.data(), bytes.size()), second(bytes.data(), bytes.size());
+        AdaptiveBit models[2][3];
+        bool same = true;
+        for (int i = 0; i < 2000; ++i) {
+            const int a = i % 4 == 3 ? first.bypass() : first.bit(models[0][i % 3]);
+            const int b = i % 4 == 3 ? second.bypass() : second.bit(models[1][i % 3]);
+            same = same && a == b;
+        }
+        CHECK(same);
+        CHECK(first.position() <= 4 + 2 * 2000);
     }
 }
 
