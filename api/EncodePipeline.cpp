@@ -77,7 +77,7 @@ EncodedMesh encodePrepared(const EncoderInput& input, const EncoderOptions& o, c
     s.bytes = r.bytes.size();
     s.diagonal = input.diagonal;
     s.eps1Requested = options.remesh.epsilon1;
-    s.eps1 = h.epsilon1;
+    s.eps1 = r.remesh.error.maxError; // exact; the file stores it rounded up to binary32
     s.eps2 = options.compression.epsilon2;
     s.eps2Achieved = r.compression.error;
     s.errorBound = last.errorBound;

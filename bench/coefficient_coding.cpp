@@ -1,4 +1,4 @@
-// Design experiment for format v2 (issue 14, spec/FORMAT-v2.md): how many bytes the
+// Design experiment for format v2 (issue 14, spec/DESIGN-v2.md): how many bytes the
 // coefficients of an existing v1 file would take under the candidate v2 codings, all with
 // the range coder of format/RangeEncoder.h, against what v1's SEGM chunks (varint gaps and
 // zigzag xyz under zstd) take. The quantized values are those of the file; nothing is

@@ -1,4 +1,4 @@
-// One adaptive binary context of the range coder (spec draft v2, spec/FORMAT-v2.md §R): the
+// One adaptive binary context of the range coder (spec/FORMAT.md §14.1): the
 // probability that the next bit is 0, learnt from the bits coded with it. Shared by
 // RangeDecoder and RangeEncoder so that both sides adapt identically by construction.
 //

@@ -1,4 +1,4 @@
-// Integers over the range coder (spec/FORMAT-v2.md §R.2): the bit length of |v| in unary, each
+// Integers over the range coder (spec/FORMAT.md §14.5): the bit length of |v| in unary, each
 // position of the unary code with its own adaptive context, then the bits below the leading
 // one in bypass, then a bypass sign. Small values cost a few adaptive bits; the long tail of a
 // residual costs what its magnitude must.

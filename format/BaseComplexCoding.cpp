@@ -1,4 +1,4 @@
-// The traversal code of spec/FORMAT-v2.md §R.3. Encoder and decoder run the same Traversal
+// The traversal code of spec/FORMAT.md §15. Encoder and decoder run the same Traversal
 // (the open border, the gate cursor, the candidate lists), so that both compute the same
 // contexts from the same decoded state; only where a symbol comes from differs.
 //

@@ -1,7 +1,6 @@
-// The base complex K⁰ over the range coder (spec/FORMAT-v2.md §2.4, §R.3): connectivity as a
-// traversal code, positions predicted across the traversal's gates. Format version 1 does not
-// use it yet (its BASE chunk is varints under zstd); bench/coefficient-coding compares the two
-// and Draco on the same base meshes.
+// The base complex K⁰ over the range coder (spec/FORMAT.md §15, the BASE chunk's content):
+// connectivity as a traversal code, positions predicted across the traversal's gates.
+// bench/coefficient-coding compares it with Draco on the same base meshes.
 //
 // The traversal numbers vertices and faces in the order it meets them, which is what makes
 // the connectivity cheap (a face across a gate needs only its third vertex, and that is

@@ -90,4 +90,21 @@ std::vector<std::uint64_t> edgeCountsPerLevel(std::uint64_t baseEdges, std::uint
     return e;
 }
 
+std::uint32_t countBaseComponents(const BaseComplexChunk& base) {
+    std::vector<std::uint32_t> parent(base.positions.size());
+    for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+    auto find = [&](std::uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    for (const auto& f : base.faces)
+        for (int k = 0; k < 2; ++k) {
+            const std::uint32_t a = find(f[k]), b = find(f[k + 1]);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+    std::uint32_t n = 0;
+    for (std::uint32_t v = 0; v < parent.size(); ++v) n += find(v) == v;
+    return n;
+}
+
 } // namespace mrmesh::format

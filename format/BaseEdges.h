@@ -3,6 +3,7 @@
 #pragma once
 
 #include "format/Allocation.h"
+#include "format/MrmFile.h"
 #include "format/Status.h"
 
 #include <array>
@@ -29,5 +30,9 @@ Status buildBaseEdges(std::span<const std::array<std::uint32_t, 3>> faces, std::
 
 // E_j of spec §9 for j = 0..levels-1 from E_0, r and J; all fit u64 within the §13 limits.
 std::vector<std::uint64_t> edgeCountsPerLevel(std::uint64_t baseEdges, std::uint64_t baseFaces, int levels);
+
+// Connected components of K⁰ through shared vertices: HEAD does not store the count (§4), so
+// the writer and the reader compute it alike.
+std::uint32_t countBaseComponents(const BaseComplexChunk& base);
 
 } // namespace mrmesh::format

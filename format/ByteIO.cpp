@@ -1,7 +1,6 @@
 #include "format/ByteIO.h"
 
-#include <cstring>
-
+#include <cmath>
 #include <cstring>
 
 namespace mrmesh::format {
@@ -22,6 +21,11 @@ void ByteWriter::f64(double v) {
     std::memcpy(&bits, &v, sizeof bits);
     u64(bits);
 }
+void ByteWriter::f32(float v) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    u32(bits);
+}
 void ByteWriter::bytes(const std::uint8_t* data, std::size_t size) {
     if (size != 0) out_.insert(out_.end(), data, data + size);
 }
@@ -34,6 +38,13 @@ void ByteWriter::varint(std::uint32_t v) {
 }
 void ByteWriter::svarint(std::int32_t v) {
     varint(zigzagEncode(v));
+}
+void ByteWriter::varint64(std::uint64_t v) {
+    while (v >= 0x80u) {
+        out_.push_back(std::uint8_t(v | 0x80u));
+        v >>= 7;
+    }
+    out_.push_back(std::uint8_t(v));
 }
 
 template <class T> bool ByteReader::fixed(T& v) {
@@ -62,6 +73,31 @@ bool ByteReader::f64(double& v) {
     if (!fixed(bits)) return false;
     std::memcpy(&v, &bits, sizeof v);
     return true;
+}
+
+bool ByteReader::f32(float& v) {
+    std::uint32_t bits;
+    if (!fixed(bits)) return false;
+    std::memcpy(&v, &bits, sizeof v);
+    return true;
+}
+
+bool ByteReader::varint64(std::uint64_t& v) {
+    std::uint64_t value = 0;
+    for (std::size_t i = 0; i < 10; ++i) {
+        if (pos_ + i >= size_) return fail("varint runs past the end");
+        const std::uint8_t b = data_[pos_ + i];
+        if (i == 9 && b > 0x01u) // 9·7 = 63 bits so far: the tenth byte holds the last one
+            return fail(b & 0x80u ? "varint longer than 10 bytes" : "varint value of 2^64 or more");
+        value |= std::uint64_t(b & 0x7Fu) << (7 * i);
+        if (!(b & 0x80u)) {
+            if (b == 0 && i > 0) return fail("non-minimal varint");
+            v = value;
+            pos_ += i + 1;
+            return true;
+        }
+    }
+    return fail("varint longer than 10 bytes"); // unreachable: i == 9 returns above
 }
 
 bool ByteReader::varint(std::uint32_t& v) {
@@ -93,6 +129,15 @@ bool ByteReader::skip(std::size_t n) {
     if (remaining() < n) return fail("field runs past the end");
     pos_ += n;
     return true;
+}
+
+float roundUpToFloat(double v) {
+    const float f = float(v);
+    return double(f) < v ? std::nextafter(f, INFINITY) : f;
+}
+float roundDownToFloat(double v) {
+    const float f = float(v);
+    return double(f) > v ? std::nextafter(f, -INFINITY) : f;
 }
 
 } // namespace mrmesh::format

@@ -19,9 +19,11 @@ class ByteWriter {
     void u32(std::uint32_t v);
     void u64(std::uint64_t v);
     void f64(double v); // the IEEE bits, so NaN payloads and -0 survive unchanged
+    void f32(float v);
     void bytes(const std::uint8_t* data, std::size_t size);
     void varint(std::uint32_t v);
     void svarint(std::int32_t v);
+    void varint64(std::uint64_t v);
 
   private:
     std::vector<std::uint8_t>& out_;
@@ -38,9 +40,12 @@ class ByteReader {
     bool u32(std::uint32_t& v);
     bool u64(std::uint64_t& v);
     bool f64(double& v);
+    bool f32(float& v);
     // Spec §2: at most 5 bytes, value < 2^32, minimal encoding.
     bool varint(std::uint32_t& v);
     bool svarint(std::int32_t& v);
+    // Spec §2: at most 10 bytes, value < 2^64, minimal encoding.
+    bool varint64(std::uint64_t& v);
     bool skip(std::size_t n);
 
     std::size_t position() const { return pos_; }
@@ -69,6 +74,12 @@ inline std::uint32_t zigzagEncode(std::int32_t s) {
 inline std::int32_t zigzagDecode(std::uint32_t z) {
     return std::int32_t((z >> 1) ^ (0u - (z & 1u)));
 }
+
+// Spec §2's binary32 roundings of a finite double: the nearest float on the chosen side, so a
+// stored bound never shrinks and a stored box still contains the input. Infinite when the
+// value is beyond binary32's range, which writers refuse.
+float roundUpToFloat(double v);
+float roundDownToFloat(double v);
 
 // Little-endian loads for code that has already bounds-checked a fixed-size record.
 inline std::uint32_t loadU32(const std::uint8_t* p) {

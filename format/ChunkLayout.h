@@ -17,21 +17,24 @@ inline constexpr ChunkType kSegm = {'S', 'E', 'G', 'M'};
 inline constexpr ChunkType kMend = {'M', 'E', 'N', 'D'};
 inline constexpr ChunkType kName = {'n', 'a', 'm', 'e'};
 
-inline constexpr std::size_t kPreambleSize = 12;    // signature + version
-inline constexpr std::size_t kChunkOverhead = 12;   // type + length + crc
-inline constexpr std::size_t kHeadFixedSize = 124;  // HEAD payload before levelStep
-inline constexpr std::size_t kCheckpointSize = 41;  // one CKPT record
-inline constexpr std::size_t kSegmentFixedSize = 5; // SEGM level + count
-inline constexpr std::size_t kMaxNameBytes = 1024;  // `name`, §8
-// The smallest SEGM chunk (count 0): an ancillary chunk before segment k must leave room for it.
-inline constexpr std::size_t kMinSegmentChunk = kChunkOverhead + kSegmentFixedSize;
+inline constexpr std::size_t kPreambleSize = 12; // signature + version
+// A chunk's type and CRC; its length is a varint of 1 to 5 bytes (§3).
+inline constexpr std::size_t kChunkTypeAndCrc = 8;
+inline constexpr std::size_t kMaxChunkHeader = 9;  // type + a 5-byte length
+inline constexpr std::size_t kMinChunkSize = 9;    // an empty payload: type, length 0, CRC
+inline constexpr std::size_t kMaxNameBytes = 1024; // `name`, §8
+// The smallest SEGM chunk (count 0, empty payload): an ancillary chunk before segment k must
+// leave room for it (§6).
+inline constexpr std::size_t kMinSegmentChunk = kMinChunkSize;
 
-// §13 caps on zstd content sizes: every varint is at most 5 bytes, so these are generous.
-inline constexpr std::uint64_t segmentContentCap(std::uint64_t n) {
-    return 20 * n + 16;
+inline constexpr std::size_t varintSize(std::uint64_t v) {
+    std::size_t n = 1;
+    while (v >= 0x80u) v >>= 7, ++n;
+    return n;
 }
-inline constexpr std::uint64_t baseContentCap(std::uint64_t m, std::uint64_t r) {
-    return 40 * (m + r) + 16;
+// The whole chunk for a payload of n bytes.
+inline constexpr std::uint64_t chunkSize(std::uint64_t n) {
+    return kChunkTypeAndCrc + varintSize(n) + n;
 }
 
 inline bool isCritical(const ChunkType& t) {

@@ -1,5 +1,5 @@
 // CRC-32 of spec §2 (ISO-HDLC / zlib / PNG). Written by hand rather than taken from zlib:
-// the decoder core may depend on the standard library and zstd only.
+// the decoder core depends on the standard library only (and links zstd, which it no longer calls).
 #pragma once
 
 #include <cstddef>

@@ -13,7 +13,7 @@
 namespace mrmesh::format {
 
 // The one version constant; tests keep it equal to the "Format version:" line of the spec.
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2;
 
 inline constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'M', 'R', 'M', 0x0D, 0x0A, 0x1A, 0x0A};
 
@@ -27,7 +27,7 @@ inline constexpr std::uint8_t kNoLevel = 255; // CKPT.level of checkpoint 0
 
 enum class Wavelet : std::uint8_t { Lazy = 0, Lifted = 1 };
 
-struct Header { // HEAD, §4
+struct Header { // HEAD, §4 (componentCount and coefficientCount are derived, not stored)
     Wavelet wavelet = Wavelet::Lifted;
     int levels = 0; // J
     std::uint32_t baseVertexCount = 0;

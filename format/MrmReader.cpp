@@ -6,12 +6,12 @@
 // reader, given all bytes at once or as they come.
 #include "format/MrmReader.h"
 
+#include "format/BaseComplexCoding.h"
 #include "format/BaseEdges.h"
 #include "format/ByteIO.h"
 #include "format/ChunkLayout.h"
+#include "format/CoefficientCoding.h"
 #include "format/Crc32.h"
-
-#include <zstd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,11 +26,9 @@ namespace mrmesh::format {
 
 namespace {
 
-// A zstd block regenerates at most 128 KiB and takes at least 4 bytes (an RLE block: 3-byte
-// header, 1 byte), so no frame of n bytes holds more than 32768·n bytes of content. Checking
-// the declared content size against it refuses a tiny frame that claims gigabytes before
-// anything is allocated for it; no valid frame is refused.
-constexpr std::uint64_t kMaxZstdExpansion = 32768;
+// The smallest CKPT records (§6): checkpoint 0's bound, and five one-byte varints and a bound.
+constexpr std::size_t kFirstCheckpointSize = 4;
+constexpr std::size_t kMinCheckpointSize = 9;
 
 Status invalid(std::string message) {
     return Status::failure(StatusCode::Invalid, std::move(message));
@@ -60,10 +58,6 @@ bool finiteAll(const std::array<double, 3>& v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-struct DCtxDeleter {
-    void operator()(ZSTD_DCtx* c) const { ZSTD_freeDCtx(c); }
-};
-
 enum class Stage { Head, Base, Ckpt, Segm, Mend, Done };
 
 class Reader {
@@ -79,14 +73,12 @@ class Reader {
 
   private:
     Status readChunk(bool& stop);
-    Status checkExtent(const ChunkType& type, std::uint64_t length, std::uint64_t chunkEnd) const;
+    Status checkExtent(const ChunkType& type, std::uint64_t chunkEnd) const;
     Status parseHead(const std::uint8_t* p, std::size_t n);
     Status parseBase(const std::uint8_t* p, std::size_t n);
     Status parseCkpt(const std::uint8_t* p, std::size_t n, std::uint64_t chunkEnd);
     Status parseSegm(const std::uint8_t* p, std::size_t n);
     Status parseName(const std::uint8_t* p, std::size_t n);
-    Status decompress(const std::uint8_t* p, std::size_t n, std::uint64_t minContent, std::uint64_t cap,
-                      const char* what);
     Status closeLevelRun();
     std::string at() const { return " (chunk at offset " + std::to_string(pos_) + ")"; }
 
@@ -96,8 +88,6 @@ class Reader {
     bool preambleRead_ = false;
     MrmFile& out_;
     const ReadOptions& options_;
-    std::unique_ptr<ZSTD_DCtx, DCtxDeleter> dctx_;
-    Vector<std::uint8_t> content_;             // decompressed frame, reused across chunks
     std::vector<std::uint64_t> edgesPerLevel_; // E_j
     Stage stage_ = Stage::Head;
     std::uint64_t pos_ = 0;
@@ -115,10 +105,11 @@ Status Reader::advance(const std::uint8_t* data, std::uint64_t base, std::size_t
             return Status::failure(StatusCode::BadSignature, "not an .mrm stream (signature differs)");
         if (size_ < kPreambleSize) return Status::success();
         const std::uint32_t version = loadU32(data_ + 8);
-        if (version == 0 || version > kFormatVersion)
+        // Version 1 was a pre-release format that no published file uses (§18).
+        if (version != kFormatVersion)
             return Status::failure(StatusCode::UnsupportedVersion,
                                    "format version " + std::to_string(version) +
-                                       "; this decoder reads 1 to " + std::to_string(kFormatVersion));
+                                       "; this decoder reads version " + std::to_string(kFormatVersion));
         pos_ = kPreambleSize;
         preambleRead_ = true;
     }
@@ -149,23 +140,38 @@ Status Reader::readChunk(bool& stop) {
         return Status::success();
     }
     if (stage_ == Stage::Done) return invalid("data follows MEND at offset " + std::to_string(pos_));
-    if (size_ - pos_ < 8) { // the chunk header itself is cut off: nothing to check yet
+    const std::uint8_t* h = data_ + (pos_ - base_);
+    const std::uint64_t available = size_ - pos_;
+    if (available < 5) { // the chunk header itself is cut off: nothing to check yet
         stop = true;
         return Status::success();
     }
-    const std::uint8_t* h = data_ + (pos_ - base_);
     const ChunkType type = {h[0], h[1], h[2], h[3]};
-    const std::uint64_t length = loadU32(h + 4);
+    const std::size_t lengthBytes = std::size_t(std::min<std::uint64_t>(available - 4, 5));
+    ByteReader lengthField(h + 4, lengthBytes);
+    std::uint32_t length32;
+    if (!lengthField.varint(length32)) {
+        bool continues = lengthBytes < 5; // every byte present has its continuation bit set
+        for (std::size_t i = 0; i < lengthBytes; ++i) continues = continues && (h[4 + i] & 0x80u);
+        if (continues) { // the length's later bytes have not arrived
+            stop = true;
+            return Status::success();
+        }
+        return invalid("chunk '" + typeName(type) + "' length: " + lengthField.error() + at());
+    }
+    const std::uint64_t length = length32;
     if (length > kMaxChunkPayload)
         return Status::failure(StatusCode::LimitExceeded, "chunk '" + typeName(type) + "' has a payload of " +
                                                               std::to_string(length) + " bytes" + at());
-    const std::uint64_t chunkEnd = pos_ + kChunkOverhead + length;
+    const std::size_t headerSize = 4 + lengthField.position();
+    const std::uint64_t chunkEnd = pos_ + headerSize + length + 4;
     const bool present = chunkEnd <= size_;
+    const std::uint8_t* payload = h + headerSize;
     // A chunk that is all there is checked before anything is read from it: corruption shows
     // as a checksum mismatch, not as whatever rule the damaged bytes happen to break.
     if (present) {
-        const std::uint32_t stored = loadU32(h + 8 + length);
-        const std::uint32_t actual = crc32(h + 8, std::size_t(length), crc32(h, 4));
+        const std::uint32_t stored = loadU32(payload + length);
+        const std::uint32_t actual = crc32(payload, std::size_t(length), crc32(h, 4));
         if (stored != actual)
             return Status::failure(StatusCode::ChecksumMismatch,
                                    "chunk '" + typeName(type) + "' at offset " + std::to_string(pos_) +
@@ -173,12 +179,11 @@ Status Reader::readChunk(bool& stop) {
     }
     if (!isChunkTypeValid(type))
         return invalid("chunk type '" + typeName(type) + "' is not four letters" + at());
-    if (Status s = checkExtent(type, length, chunkEnd); !s.ok()) return s;
+    if (Status s = checkExtent(type, chunkEnd); !s.ok()) return s;
     if (!present) { // a prefix: what it reached is decided by the stage
         stop = true;
         return Status::success();
     }
-    const std::uint8_t* payload = h + 8;
     const std::size_t n = std::size_t(length);
     Status s;
     if (!isCritical(type)) {
@@ -198,7 +203,7 @@ Status Reader::readChunk(bool& stop) {
     } else { // MEND: checkExtent has seen that it is expected and empty
         stage_ = Stage::Done;
     }
-    out_.chunks.push_back({typeName(type), pos_, kChunkOverhead + length});
+    out_.chunks.push_back({typeName(type), pos_, chunkEnd - pos_});
     pos_ = chunkEnd;
     return s;
 }
@@ -206,7 +211,7 @@ Status Reader::readChunk(bool& stop) {
 // The rules a chunk header alone decides, applied even when its payload is cut off: a real
 // prefix always passes them, so a damaged header never passes for a prefix. After CKPT the
 // table says where every SEGM chunk ends, which pins the lengths of all later chunks.
-Status Reader::checkExtent(const ChunkType& type, std::uint64_t length, std::uint64_t chunkEnd) const {
+Status Reader::checkExtent(const ChunkType& type, std::uint64_t chunkEnd) const {
     const std::string name = "chunk '" + typeName(type) + "'";
     if (!isCritical(type)) {
         if (stage_ == Stage::Head) return invalid("ancillary " + name + " before HEAD" + at());
@@ -226,9 +231,6 @@ Status Reader::checkExtent(const ChunkType& type, std::uint64_t length, std::uin
                                                     " of " + std::to_string(out_.header.segmentCount) + ")"
                                               : std::string()) +
                        at());
-    if (type == kCkpt && length != kCheckpointSize * (std::uint64_t(out_.header.segmentCount) + 1))
-        return invalid("CKPT payload is " + std::to_string(length) +
-                       " bytes, not 41·(S + 1) for S = " + std::to_string(out_.header.segmentCount) + at());
     if (type == kSegm) {
         const std::uint64_t expectedEnd = out_.checkpoints[out_.segments.size() + 1].endOffset;
         if (chunkEnd != expectedEnd)
@@ -236,44 +238,55 @@ Status Reader::checkExtent(const ChunkType& type, std::uint64_t length, std::uin
                            std::to_string(chunkEnd) + ", the checkpoint table says " +
                            std::to_string(expectedEnd) + at());
     }
-    if (type == kMend && length != 0) return invalid("MEND payload is not empty" + at());
+    if (type == kMend && chunkEnd - pos_ != kMinChunkSize) return invalid("MEND payload is not empty" + at());
     return Status::success();
 }
 
 Status Reader::parseHead(const std::uint8_t* p, std::size_t n) {
     Header& h = out_.header;
-    if (n < kHeadFixedSize) return invalid("HEAD payload of " + std::to_string(n) + " bytes is too short");
     ByteReader r(p, n);
+    auto cut = [&](const char* field) {
+        return invalid(std::string("HEAD.") + field + ": " + r.error() + at());
+    };
     std::uint8_t wavelet = 0, levels = 0;
-    std::uint16_t reserved = 0;
-    r.u8(wavelet), r.u8(levels), r.u16(reserved);
+    if (!r.u8(wavelet) || !r.u8(levels)) return cut("wavelet/levels");
     if (wavelet > 1) return invalid("HEAD.wavelet " + std::to_string(wavelet) + " is neither 0 nor 1");
     if (levels > kMaxLevels) return invalid("HEAD.levels " + std::to_string(levels) + " exceeds 15");
-    if (reserved != 0) return invalid("HEAD.reserved is not 0");
-    if (n != kHeadFixedSize + 8 * std::size_t(levels))
-        return invalid("HEAD payload is " + std::to_string(n) +
-                       " bytes, not 124 + 8J for J = " + std::to_string(levels));
     h.wavelet = Wavelet(wavelet);
     h.levels = levels;
-    r.u32(h.baseVertexCount), r.u32(h.baseFaceCount), r.u32(h.componentCount), r.u32(h.segmentCount);
-    r.u64(h.coefficientCount);
-    for (double& v : h.boxMin) r.f64(v);
-    for (double& v : h.boxMax) r.f64(v);
-    r.f64(h.epsilon1), r.f64(h.epsilon2);
-    for (double& v : h.origin) r.f64(v);
-    r.f64(h.baseStep);
-    h.levelStep.resize(levels);
-    for (double& v : h.levelStep) r.f64(v); // the length check above guarantees every read
-
+    if (!r.varint(h.baseVertexCount)) return cut("baseVertexCount");
+    if (!r.varint(h.baseFaceCount)) return cut("baseFaceCount");
+    if (!r.varint(h.segmentCount)) return cut("segmentCount");
     if (h.baseVertexCount < 3 || h.baseVertexCount > kMaxBaseVertices)
         return invalid("HEAD.baseVertexCount " + std::to_string(h.baseVertexCount) + " is outside 3..2^24");
     if (h.baseFaceCount < 1 || h.baseFaceCount > kMaxBaseFaces)
         return invalid("HEAD.baseFaceCount " + std::to_string(h.baseFaceCount) + " is outside 1..2^24");
     if (h.segmentCount < std::uint32_t(levels) || h.segmentCount > kMaxSegments)
         return invalid("HEAD.segmentCount " + std::to_string(h.segmentCount) + " is outside J..2^16");
+    float f[8];
+    for (float& v : f)
+        if (!r.f32(v)) return cut("box/epsilon");
+    for (int c = 0; c < 3; ++c) h.boxMin[c] = f[c], h.boxMax[c] = f[3 + c];
+    h.epsilon1 = f[6];
+    h.epsilon2 = f[7];
+    for (double& v : h.origin)
+        if (!r.f64(v)) return cut("origin");
+    if (!r.f64(h.baseStep)) return cut("baseStep");
+    h.levelStep.resize(levels);
+    for (double& v : h.levelStep) {
+        std::uint8_t flag;
+        if (!r.u8(flag)) return cut("levelStep");
+        if (flag > 1)
+            return invalid("HEAD.levelStep flag " + std::to_string(flag) + " is neither 0 nor 1" + at());
+        if (flag == 0)
+            v = h.baseStep;
+        else if (!r.f64(v))
+            return cut("levelStep");
+    }
+    if (!r.atEnd()) return invalid("HEAD has trailing bytes" + at());
     if (!finiteAll(h.boxMin) || !finiteAll(h.boxMax) || !finiteAll(h.origin) || !std::isfinite(h.epsilon1) ||
         !std::isfinite(h.epsilon2) || !std::isfinite(h.baseStep))
-        return invalid("HEAD has a non-finite f64");
+        return invalid("HEAD has a non-finite field");
     for (int c = 0; c < 3; ++c)
         if (!(h.boxMin[c] <= h.boxMax[c])) return invalid("HEAD.boxMin exceeds boxMax");
     if (!(h.epsilon1 >= 0) || !(h.epsilon2 >= 0)) return invalid("HEAD.epsilon1 or epsilon2 is negative");
@@ -283,117 +296,74 @@ Status Reader::parseHead(const std::uint8_t* p, std::size_t n) {
     return Status::success();
 }
 
-// One zstd frame filling [p, p + n) into content_, with the §13 checks made before the
-// content buffer is sized: content size present, within cap, at least what the fields need.
-Status Reader::decompress(const std::uint8_t* p, std::size_t n, std::uint64_t minContent, std::uint64_t cap,
-                          const char* what) {
-    const std::string where = std::string(what) + at();
-    if (n < 4 || loadU32(p) != ZSTD_MAGICNUMBER) return invalid("no zstd frame in " + where);
-    const unsigned long long contentSize = ZSTD_getFrameContentSize(p, n);
-    if (contentSize == ZSTD_CONTENTSIZE_ERROR) return invalid("malformed zstd frame header in " + where);
-    if (contentSize == ZSTD_CONTENTSIZE_UNKNOWN)
-        return invalid("zstd frame without content size in " + where);
-    const std::size_t frameSize = ZSTD_findFrameCompressedSize(p, n);
-    if (ZSTD_isError(frameSize))
-        return invalid(std::string("malformed zstd frame in ") + where + ": " + ZSTD_getErrorName(frameSize));
-    if (frameSize != n) return invalid("bytes follow the zstd frame in " + where);
-    if (contentSize > cap)
-        return invalid("zstd content of " + std::to_string(contentSize) + " bytes exceeds the cap of " +
-                       std::to_string(cap) + " in " + where);
-    if (contentSize < minContent)
-        return invalid("zstd content of " + std::to_string(contentSize) + " bytes cannot hold the " +
-                       std::to_string(minContent) + " varints of " + where);
-    if (contentSize / kMaxZstdExpansion > n)
-        return invalid("zstd frame of " + std::to_string(n) + " bytes claims " + std::to_string(contentSize) +
-                       " bytes of content in " + where);
-    if (!dctx_) {
-        dctx_.reset(ZSTD_createDCtx());
-        if (!dctx_) return Status::failure(StatusCode::LimitExceeded, "cannot allocate a zstd context");
-    }
-    content_.resize(std::size_t(contentSize));
-    const std::size_t got = ZSTD_decompressDCtx(dctx_.get(), content_.data(), content_.size(), p, n);
-    if (ZSTD_isError(got)) return invalid(std::string("zstd: ") + ZSTD_getErrorName(got) + " in " + where);
-    if (got != contentSize) return invalid("zstd content shorter than its declared size in " + where);
-    return Status::success();
-}
-
 Status Reader::parseBase(const std::uint8_t* p, std::size_t n) {
     const std::uint32_t m = out_.header.baseVertexCount, r = out_.header.baseFaceCount;
-    const std::uint64_t varints = 3 * std::uint64_t(r) + 3 * std::uint64_t(m);
-    if (Status s = decompress(p, n, varints, baseContentCap(m, r), "BASE"); !s.ok()) return s;
-    ByteReader in(content_.data(), content_.size());
-    auto bad = [&](const char* field) {
-        return invalid(std::string("BASE.") + field + ": " + in.error() + " at content byte " +
-                       std::to_string(in.position()) + at());
-    };
-    BaseComplexChunk& base = out_.base;
-    base.faces.resize(r); // justified: the content holds at least 3r + 3m bytes
-    for (auto& f : base.faces)
-        for (std::uint32_t& c : f) {
-            if (!in.varint(c)) return bad("faces");
-            if (c >= m)
-                return invalid("BASE face corner " + std::to_string(c) +
-                               " is not below m = " + std::to_string(m) + at());
-        }
-    base.positions.resize(m);
-    std::array<std::int64_t, 3> q{};
-    for (auto& pos : base.positions)
-        for (int c = 0; c < 3; ++c) {
-            std::int32_t delta;
-            if (!in.svarint(delta)) return bad("positions");
-            q[c] += delta;
-            if (q[c] < std::numeric_limits<std::int32_t>::min() ||
-                q[c] > std::numeric_limits<std::int32_t>::max())
-                return invalid("BASE position leaves int32 when delta decoded" + at());
-            pos[c] = std::int32_t(q[c]);
-        }
-    if (!in.atEnd()) return invalid("BASE content has trailing bytes" + at());
+    // decodeBaseComplex grows its memory with what it has decoded, never with m and r alone.
+    // The code keeps the status kind: an allocation refused inside is LimitExceeded, not Invalid.
+    if (Status s = decodeBaseComplex(p, n, m, r, out_.base); !s.ok())
+        return Status::failure(s.code, s.message + at());
     EdgeTable edges;
-    if (Status s = buildBaseEdges(base.faces, m, edges); !s.ok()) return invalid("BASE: " + s.message + at());
+    if (Status s = buildBaseEdges(out_.base.faces, m, edges); !s.ok())
+        return invalid("BASE: " + s.message + at());
     edgesPerLevel_ = edgeCountsPerLevel(edges.endpoints.size(), r, out_.header.levels);
+    out_.header.componentCount = countBaseComponents(out_.base);
     return Status::success();
 }
 
 Status Reader::parseCkpt(const std::uint8_t* p, std::size_t n, std::uint64_t chunkEnd) {
-    const Header& h = out_.header;
-    const std::size_t count = std::size_t(h.segmentCount) + 1; // checkExtent matched n to it
-    out_.checkpoints.resize(count);
+    Header& h = out_.header;
+    const std::size_t count = std::size_t(h.segmentCount) + 1;
+    if (n < kFirstCheckpointSize + kMinCheckpointSize * (count - 1))
+        return invalid("CKPT payload of " + std::to_string(n) + " bytes cannot hold " +
+                       std::to_string(count) + " checkpoints" + at());
+    out_.checkpoints.resize(count); // justified by the payload's size just checked
     ByteReader r(p, n);
     bool levelSeen[kMaxLevels] = {};
     for (std::size_t k = 0; k < count; ++k) {
         Checkpoint& c = out_.checkpoints[k];
-        r.u64(c.endOffset), r.u64(c.coefficients), r.u64(c.faces), r.u64(c.vertices), r.u8(c.level);
-        r.f64(c.errorBound);
         const std::string which = "checkpoint " + std::to_string(k);
-        if (!std::isfinite(c.errorBound) || !(c.errorBound >= 0))
-            return invalid(which + ": errorBound is not finite and non-negative" + at());
+        auto cut = [&](const char* field) { return invalid(which + ": " + field + ": " + r.error() + at()); };
+        float bound;
         if (k == 0) {
-            if (c.endOffset != chunkEnd)
-                return invalid(which + ": endOffset " + std::to_string(c.endOffset) +
-                               " is not the end of CKPT, " + std::to_string(chunkEnd) + at());
-            if (c.coefficients != 0 || c.level != kNoLevel)
-                return invalid(which + ": coefficients must be 0 and level 255" + at());
-            if (c.faces != h.baseFaceCount || c.vertices != h.baseVertexCount)
-                return invalid(which + ": faces and vertices must be those of K0" + at());
-            continue;
+            if (!r.f32(bound)) return cut("errorBound");
+            c = Checkpoint{chunkEnd, 0, h.baseFaceCount, h.baseVertexCount, kNoLevel, bound};
+        } else {
+            const Checkpoint& prev = out_.checkpoints[k - 1];
+            std::uint32_t levelIncrease, coefficients, segmentBytes;
+            std::uint64_t facesIncrease, verticesIncrease;
+            if (!r.varint(levelIncrease)) return cut("levelIncrease");
+            if (!r.varint(coefficients)) return cut("count");
+            if (!r.varint(segmentBytes)) return cut("segmentBytes");
+            if (!r.varint64(facesIncrease)) return cut("facesIncrease");
+            if (!r.varint64(verticesIncrease)) return cut("verticesIncrease");
+            if (!r.f32(bound)) return cut("errorBound");
+            const std::uint64_t level = (k == 1 ? 0 : prev.level) + std::uint64_t(levelIncrease);
+            if (level >= std::uint64_t(h.levels))
+                return invalid(which + ": level " + std::to_string(level) + " is not below J" + at());
+            if (coefficients > edgesPerLevel_[level])
+                return invalid(which + ": more coefficients than level " + std::to_string(level) +
+                               " has edges" + at());
+            if (segmentBytes < kMinSegmentChunk)
+                return invalid(which + ": segmentBytes " + std::to_string(segmentBytes) +
+                               " is smaller than any SEGM chunk" + at());
+            if (facesIncrease > ~std::uint64_t(0) - prev.faces ||
+                verticesIncrease > ~std::uint64_t(0) - prev.vertices)
+                return invalid(which + ": faces or vertices beyond 64 bits" + at());
+            c.level = std::uint8_t(level);
+            c.coefficients = prev.coefficients + coefficients;
+            c.endOffset = prev.endOffset + segmentBytes; // < 2^16 · 2^32: no wrap
+            c.faces = prev.faces + facesIncrease;
+            c.vertices = prev.vertices + verticesIncrease;
+            levelSeen[level] = true;
         }
-        const Checkpoint& prev = out_.checkpoints[k - 1];
-        if (c.endOffset <= prev.endOffset || c.endOffset - prev.endOffset < kMinSegmentChunk)
-            return invalid(which + ": endOffset leaves no room for a SEGM chunk after checkpoint " +
-                           std::to_string(k - 1) + at());
-        if (c.coefficients < prev.coefficients) return invalid(which + ": coefficients decrease" + at());
-        if (c.level >= h.levels)
-            return invalid(which + ": level " + std::to_string(c.level) + " is not below J" + at());
-        if (k >= 2 && c.level < prev.level) return invalid(which + ": level decreases" + at());
-        if (c.coefficients - prev.coefficients > edgesPerLevel_[c.level])
-            return invalid(which + ": more coefficients than level " + std::to_string(c.level) +
-                           " has edges" + at());
-        levelSeen[c.level] = true;
+        if (!std::isfinite(bound) || !(bound >= 0))
+            return invalid(which + ": errorBound is not finite and non-negative" + at());
+        c.errorBound = bound;
     }
-    if (out_.checkpoints.back().coefficients != h.coefficientCount)
-        return invalid("the last checkpoint's coefficients differ from HEAD.coefficientCount" + at());
+    if (!r.atEnd()) return invalid("CKPT has trailing bytes" + at());
     for (int j = 0; j < h.levels; ++j)
         if (!levelSeen[j]) return invalid("no segment of level " + std::to_string(j) + at());
+    h.coefficientCount = out_.checkpoints.back().coefficients;
     return Status::success();
 }
 
@@ -401,15 +371,8 @@ Status Reader::parseSegm(const std::uint8_t* p, std::size_t n) {
     const std::size_t k = out_.segments.size() + 1;
     const Checkpoint& c = out_.checkpoints[k];
     const std::string which = "segment " + std::to_string(k);
-    if (n < kSegmentFixedSize) return invalid(which + ": payload shorter than 5 bytes" + at());
-    const std::uint8_t level = p[0];
-    const std::uint32_t count = loadU32(p + 1);
-    if (level != c.level)
-        return invalid(which + ": level " + std::to_string(level) + ", the checkpoint table says " +
-                       std::to_string(c.level) + at());
-    if (count != c.coefficients - out_.checkpoints[k - 1].coefficients)
-        return invalid(which + ": count " + std::to_string(count) + " disagrees with the checkpoint table" +
-                       at());
+    const std::uint8_t level = c.level;
+    const std::uint64_t count = c.coefficients - out_.checkpoints[k - 1].coefficients;
     const std::uint64_t edgeCount = edgesPerLevel_[level];
     const std::uint64_t maxEdges = options_.maxFaces > std::numeric_limits<std::uint64_t>::max() / 3
                                        ? std::numeric_limits<std::uint64_t>::max()
@@ -418,44 +381,18 @@ Status Reader::parseSegm(const std::uint8_t* p, std::size_t n) {
         return Status::failure(StatusCode::LimitExceeded, which + ": level " + std::to_string(level) +
                                                               " has " + std::to_string(edgeCount) +
                                                               " edges, beyond the face limit" + at());
+    if (edgeCount > std::uint64_t(std::numeric_limits<std::uint32_t>::max()) + 1)
+        return Status::failure(StatusCode::LimitExceeded, which + ": edge indices beyond 32 bits" + at());
     if (!out_.segments.empty() && out_.segments.back().level != level) {
         if (Status s = closeLevelRun(); !s.ok()) return s;
         levelRunStart_ = out_.segments.size();
     }
     Segment seg;
     seg.level = level;
-    if (count == 0) {
-        if (n != kSegmentFixedSize) return invalid(which + ": data present although count is 0" + at());
-        out_.segments.push_back(std::move(seg));
-        return Status::success();
-    }
-    if (Status s = decompress(p + kSegmentFixedSize, n - kSegmentFixedSize, 4 * std::uint64_t(count),
-                              segmentContentCap(count), "SEGM");
+    if (Status s = catchingExceptions(
+            "decoding a segment", [&] { return decodeSegment(p, n, std::uint32_t(count), edgeCount, seg); });
         !s.ok())
-        return s;
-    ByteReader in(content_.data(), content_.size());
-    seg.edges.resize(count); // justified: the content holds at least 4·count bytes
-    seg.values.resize(count);
-    std::uint64_t edge = 0;
-    for (std::uint32_t i = 0; i < count; ++i) {
-        std::uint32_t gap;
-        if (!in.varint(gap))
-            return invalid(which + ": gaps: " + in.error() + " at content byte " +
-                           std::to_string(in.position()) + at());
-        edge = i == 0 ? gap : edge + gap + 1;
-        if (edge >= edgeCount)
-            return invalid(which + ": edge " + std::to_string(edge) + " is not below E_" +
-                           std::to_string(level) + " = " + std::to_string(edgeCount) + at());
-        if (edge > std::numeric_limits<std::uint32_t>::max())
-            return Status::failure(StatusCode::LimitExceeded, which + ": edge index beyond 32 bits" + at());
-        seg.edges[i] = std::uint32_t(edge);
-    }
-    for (int axis = 0; axis < 3; ++axis)
-        for (std::uint32_t i = 0; i < count; ++i)
-            if (!in.svarint(seg.values[i][axis]))
-                return invalid(which + ": values: " + in.error() + " at content byte " +
-                               std::to_string(in.position()) + at());
-    if (!in.atEnd()) return invalid(which + ": content has trailing bytes" + at());
+        return Status::failure(s.code, which + ": " + s.message + at());
     out_.segments.push_back(std::move(seg));
     return Status::success();
 }

@@ -1,15 +1,15 @@
-// The .mrm writer: validate everything first (spec §4-§8 and the §13 rules), then compress
-// the BASE and SEGM frames, whose sizes fix every checkpoint's endOffset, then frame the
-// chunks. CKPT has a fixed size, so offsets are known before it is written.
+// The .mrm writer: validate everything first (spec §4-§8 and the §13 rules), then code BASE
+// and every SEGM (§15, §16), whose sizes fix every checkpoint's endOffset, then frame the
+// chunks. CKPT stores segment sizes, not offsets, so it is coded before the offsets are known.
 #include "format/MrmWriter.h"
 
+#include "format/BaseComplexCoding.h"
 #include "format/BaseEdges.h"
 #include "format/ByteIO.h"
 #include "format/ChunkLayout.h"
+#include "format/CoefficientCoding.h"
 #include "format/Crc32.h"
 #include "format/MrmReader.h"
-
-#include <zstd.h>
 
 #include <cmath>
 #include <limits>
@@ -30,10 +30,6 @@ bool finiteAll(const std::array<double, 3>& v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-struct CCtxDeleter {
-    void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
-};
-
 Status validateHeader(const MrmFile& file) {
     const Header& h = file.header;
     if (h.wavelet != Wavelet::Lazy && h.wavelet != Wavelet::Lifted)
@@ -52,6 +48,11 @@ Status validateHeader(const MrmFile& file) {
         if (!(h.boxMin[c] <= h.boxMax[c])) return invalid("boxMin exceeds boxMax");
     if (!(h.epsilon1 >= 0) || !(h.epsilon2 >= 0)) return invalid("epsilon1 or epsilon2 is negative");
     if (!(h.baseStep > 0)) return invalid("baseStep is not positive");
+    for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(roundDownToFloat(h.boxMin[c])) || !std::isfinite(roundUpToFloat(h.boxMax[c])))
+            return invalid("the box is beyond binary32's range");
+    if (!std::isfinite(roundUpToFloat(h.epsilon1)) || !std::isfinite(roundUpToFloat(h.epsilon2)))
+        return invalid("epsilon1 or epsilon2 is beyond binary32's range");
     for (double s : h.levelStep)
         if (!std::isfinite(s) || !(s > 0)) return invalid("a levelStep is not finite and positive");
     if (file.name.size() > kMaxNameBytes) return invalid("name is longer than 1024 bytes");
@@ -100,22 +101,13 @@ Status validateSegments(const MrmFile& file, const std::vector<std::uint64_t>& e
     for (std::size_t k = 0; k < cps.size(); ++k) {
         if (k > 0 && cps[k].level != segs[k - 1].level)
             return invalid("checkpoint " + std::to_string(k) + ": level differs from its segment's");
-        if (!std::isfinite(cps[k].errorBound) || !(cps[k].errorBound >= 0))
-            return invalid("checkpoint " + std::to_string(k) + ": errorBound is not finite and non-negative");
+        if (!std::isfinite(cps[k].errorBound) || !(cps[k].errorBound >= 0) ||
+            !std::isfinite(roundUpToFloat(cps[k].errorBound)))
+            return invalid("checkpoint " + std::to_string(k) +
+                           ": errorBound is not finite, non-negative and within binary32's range");
+        if (k > 0 && (cps[k].faces < cps[k - 1].faces || cps[k].vertices < cps[k - 1].vertices))
+            return invalid("checkpoint " + std::to_string(k) + ": faces or vertices decrease");
     }
-    return Status::success();
-}
-
-// Appends one frame that records its content size (§2); the CRC of the chunk covers it, so
-// zstd's own checksum would be redundant.
-Status compressFrame(ZSTD_CCtx* cctx, const std::vector<std::uint8_t>& content,
-                     std::vector<std::uint8_t>& out) {
-    const std::size_t start = out.size();
-    out.resize(start + ZSTD_compressBound(content.size()));
-    const std::size_t n =
-        ZSTD_compress2(cctx, out.data() + start, out.size() - start, content.data(), content.size());
-    if (ZSTD_isError(n)) return invalid(std::string("zstd: ") + ZSTD_getErrorName(n));
-    out.resize(start + n);
     return Status::success();
 }
 
@@ -123,14 +115,22 @@ void appendChunk(std::vector<std::uint8_t>& out, const ChunkType& type,
                  const std::vector<std::uint8_t>& payload) {
     ByteWriter w(out);
     w.bytes(type.data(), type.size());
-    w.u32(std::uint32_t(payload.size()));
+    w.varint(std::uint32_t(payload.size()));
     w.bytes(payload.data(), payload.size());
     w.u32(crc32(payload.data(), payload.size(), crc32(type.data(), type.size())));
 }
 
-Status write(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& options) {
-    if (options.zstdLevel < ZSTD_minCLevel() || options.zstdLevel > ZSTD_maxCLevel())
-        return invalid("zstdLevel " + std::to_string(options.zstdLevel) + " is outside zstd's range");
+// True when decoding `code` would number K⁰ exactly as `base` does (§15 numbers vertices and
+// faces in the order its traversal meets them, and §9 builds every level on that numbering).
+bool isCodedOrder(const BaseComplexOrder& order) {
+    for (std::size_t i = 0; i < order.inputVertex.size(); ++i)
+        if (order.inputVertex[i] != i) return false;
+    for (std::size_t t = 0; t < order.inputFace.size(); ++t)
+        if (order.inputFace[t] != t || order.rotation[t] != 0) return false;
+    return true;
+}
+
+Status write(MrmFile& file, std::vector<std::uint8_t>& out) {
     if (Status s = validateHeader(file); !s.ok()) return s;
     EdgeTable edges;
     if (Status s = buildBaseEdges(file.base.faces, std::uint32_t(file.base.positions.size()), edges); !s.ok())
@@ -140,109 +140,104 @@ Status write(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& 
     edges = {};
     if (Status s = validateSegments(file, edgesPerLevel); !s.ok()) return s;
 
-    std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx(ZSTD_createCCtx());
-    if (!cctx) return Status::failure(StatusCode::LimitExceeded, "cannot allocate a zstd context");
-    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstdLevel);
-    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_contentSizeFlag, 1);
-    ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 0);
-
-    // BASE: faces, then delta-coded positions whose every step must be an int32 (§5).
-    std::vector<std::uint8_t> content, basePayload;
-    {
-        ByteWriter w(content);
-        for (const auto& f : file.base.faces)
-            for (std::uint32_t c : f) w.varint(c);
-        std::array<std::int64_t, 3> prev{};
-        for (const auto& q : file.base.positions)
-            for (int c = 0; c < 3; ++c) {
-                const std::int64_t delta = std::int64_t(q[c]) - prev[c];
-                if (delta < std::numeric_limits<std::int32_t>::min() ||
-                    delta > std::numeric_limits<std::int32_t>::max())
-                    return invalid("consecutive base positions differ by more than an int32 delta");
-                w.svarint(std::int32_t(delta));
-                prev[c] = q[c];
-            }
-    }
-    if (Status s = compressFrame(cctx.get(), content, basePayload); !s.ok()) return s;
+    std::vector<std::uint8_t> basePayload;
+    BaseComplexOrder order;
+    if (Status s = encodeBaseComplex(file.base, basePayload, order); !s.ok())
+        return invalid("base complex: " + s.message);
+    if (!isCodedOrder(order))
+        return invalid("the base complex is not numbered in its coded order (spec §15); renumber it with the "
+                       "BaseComplexOrder that encodeBaseComplex returns before building levels on it");
 
     std::vector<std::vector<std::uint8_t>> segPayloads(file.segments.size());
-    for (std::size_t i = 0; i < file.segments.size(); ++i) {
-        const Segment& seg = file.segments[i];
-        std::vector<std::uint8_t>& payload = segPayloads[i];
-        ByteWriter pw(payload);
-        pw.u8(seg.level);
-        pw.u32(std::uint32_t(seg.edges.size()));
-        if (seg.edges.empty()) continue;
-        content.clear();
-        ByteWriter w(content);
-        for (std::size_t e = 0; e < seg.edges.size(); ++e)
-            w.varint(e == 0 ? seg.edges[0] : seg.edges[e] - seg.edges[e - 1] - 1);
-        for (int axis = 0; axis < 3; ++axis)
-            for (const auto& v : seg.values) w.svarint(v[axis]);
-        if (Status s = compressFrame(cctx.get(), content, payload); !s.ok()) return s;
-    }
+    for (std::size_t i = 0; i < file.segments.size(); ++i) encodeSegment(file.segments[i], segPayloads[i]);
     if (basePayload.size() > kMaxChunkPayload)
         return Status::failure(StatusCode::LimitExceeded, "BASE exceeds 2^31 bytes");
     for (const auto& p : segPayloads)
         if (p.size() > kMaxChunkPayload)
             return Status::failure(StatusCode::LimitExceeded, "a SEGM exceeds 2^31 bytes");
 
+    // What is stored is what the file says afterwards: binary32 fields rounded the safe way.
     Header header = file.header;
     header.baseVertexCount = std::uint32_t(file.base.positions.size());
     header.baseFaceCount = std::uint32_t(file.base.faces.size());
     header.segmentCount = std::uint32_t(file.segments.size());
+    std::array<float, 8> stored;
+    for (int c = 0; c < 3; ++c) {
+        stored[c] = roundDownToFloat(header.boxMin[c]);
+        stored[3 + c] = roundUpToFloat(header.boxMax[c]);
+        header.boxMin[c] = stored[c];
+        header.boxMax[c] = stored[3 + c];
+    }
+    stored[6] = roundUpToFloat(header.epsilon1);
+    stored[7] = roundUpToFloat(header.epsilon2);
+    header.epsilon1 = stored[6];
+    header.epsilon2 = stored[7];
+    header.componentCount = countBaseComponents(file.base);
+
     Vector<Checkpoint> checkpoints = file.checkpoints;
-    const std::size_t headSize = kHeadFixedSize + 8 * std::size_t(header.levels);
-    std::uint64_t offset = kPreambleSize + kChunkOverhead + headSize +
-                           (file.name.empty() ? 0 : kChunkOverhead + file.name.size()) + kChunkOverhead +
-                           basePayload.size() + kChunkOverhead + kCheckpointSize * checkpoints.size();
+    std::vector<std::uint8_t> ckptPayload;
+    {
+        ByteWriter w(ckptPayload);
+        for (std::size_t k = 0; k < checkpoints.size(); ++k) {
+            Checkpoint& c = checkpoints[k];
+            const float bound = roundUpToFloat(c.errorBound);
+            c.errorBound = bound;
+            if (k > 0) {
+                const Checkpoint& prev = checkpoints[k - 1];
+                w.varint(std::uint32_t(c.level - (k == 1 ? 0 : prev.level)));
+                w.varint(std::uint32_t(file.segments[k - 1].edges.size()));
+                w.varint(std::uint32_t(chunkSize(segPayloads[k - 1].size())));
+                w.varint64(c.faces - prev.faces);
+                w.varint64(c.vertices - prev.vertices);
+            }
+            w.f32(bound);
+        }
+    }
+    if (ckptPayload.size() > kMaxChunkPayload)
+        return Status::failure(StatusCode::LimitExceeded, "CKPT exceeds 2^31 bytes");
+
+    std::vector<std::uint8_t> headPayload;
+    {
+        ByteWriter w(headPayload);
+        w.u8(std::uint8_t(header.wavelet));
+        w.u8(std::uint8_t(header.levels));
+        w.varint(header.baseVertexCount), w.varint(header.baseFaceCount), w.varint(header.segmentCount);
+        for (float v : stored) w.f32(v);
+        for (double v : header.origin) w.f64(v);
+        w.f64(header.baseStep);
+        for (double v : header.levelStep) {
+            // Bit-equal to baseStep costs one byte; -0 and NaN cannot occur (validated > 0).
+            w.u8(v == header.baseStep ? 0 : 1);
+            if (v != header.baseStep) w.f64(v);
+        }
+    }
+
+    std::uint64_t offset = kPreambleSize + chunkSize(headPayload.size()) +
+                           (file.name.empty() ? 0 : chunkSize(file.name.size())) +
+                           chunkSize(basePayload.size()) + chunkSize(ckptPayload.size());
     std::uint64_t coefficients = 0;
     checkpoints[0].endOffset = offset;
     checkpoints[0].coefficients = 0;
     for (std::size_t k = 1; k < checkpoints.size(); ++k) {
-        offset += kChunkOverhead + segPayloads[k - 1].size();
+        offset += chunkSize(segPayloads[k - 1].size());
         coefficients += file.segments[k - 1].edges.size();
         checkpoints[k].endOffset = offset;
         checkpoints[k].coefficients = coefficients;
     }
     header.coefficientCount = coefficients;
 
-    std::vector<std::uint8_t> bytes, payload;
-    bytes.reserve(std::size_t(offset + kChunkOverhead));
+    std::vector<std::uint8_t> bytes;
+    bytes.reserve(std::size_t(offset + kMinChunkSize));
     ByteWriter(bytes).bytes(kSignature.data(), kSignature.size());
     ByteWriter(bytes).u32(kFormatVersion);
-    {
-        ByteWriter w(payload);
-        w.u8(std::uint8_t(header.wavelet));
-        w.u8(std::uint8_t(header.levels));
-        w.u16(0);
-        w.u32(header.baseVertexCount), w.u32(header.baseFaceCount), w.u32(header.componentCount);
-        w.u32(header.segmentCount);
-        w.u64(header.coefficientCount);
-        for (double v : header.boxMin) w.f64(v);
-        for (double v : header.boxMax) w.f64(v);
-        w.f64(header.epsilon1), w.f64(header.epsilon2);
-        for (double v : header.origin) w.f64(v);
-        w.f64(header.baseStep);
-        for (double v : header.levelStep) w.f64(v);
-    }
-    appendChunk(bytes, kHead, payload);
+    appendChunk(bytes, kHead, headPayload);
     if (!file.name.empty())
         appendChunk(bytes, kName, std::vector<std::uint8_t>(file.name.begin(), file.name.end()));
     appendChunk(bytes, kBase, basePayload);
-    payload.clear();
-    {
-        ByteWriter w(payload);
-        for (const Checkpoint& c : checkpoints) {
-            w.u64(c.endOffset), w.u64(c.coefficients), w.u64(c.faces), w.u64(c.vertices);
-            w.u8(c.level);
-            w.f64(c.errorBound);
-        }
-    }
-    appendChunk(bytes, kCkpt, payload);
+    appendChunk(bytes, kCkpt, ckptPayload);
     for (const auto& p : segPayloads) appendChunk(bytes, kSegm, p);
     appendChunk(bytes, kMend, {});
-    if (bytes.size() != offset + kChunkOverhead) return invalid("internal: chunk offsets do not add up");
+    if (bytes.size() != offset + kMinChunkSize) return invalid("internal: chunk offsets do not add up");
 
     out.swap(bytes);
     file.header = std::move(header);
@@ -252,9 +247,9 @@ Status write(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& 
 
 } // namespace
 
-Status writeMrm(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& options) {
+Status writeMrm(MrmFile& file, std::vector<std::uint8_t>& out) {
     out.clear();
-    Status s = catchingExceptions("writing", [&] { return write(file, out, options); });
+    Status s = catchingExceptions("writing", [&] { return write(file, out); });
     if (!s.ok()) out.clear();
     return s;
 }

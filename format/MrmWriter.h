@@ -11,17 +11,12 @@
 
 namespace mrmesh::format {
 
-struct WriteOptions {
-    // zstd's level for BASE and every SEGM frame: files are written once and read often, so the
-    // default favours size over encoding time.
-    int zstdLevel = 19;
-};
-
 // Fills in the fields that only the serialization determines (header.baseVertexCount,
-// baseFaceCount, segmentCount, coefficientCount; every checkpoint's endOffset and
-// coefficients), which is why `file` is not const; the caller supplies the rest, including
-// checkpoint faces, vertices, level and errorBound. On failure `out` is empty and `file` is
-// unchanged. Never throws.
-Status writeMrm(MrmFile& file, std::vector<std::uint8_t>& out, const WriteOptions& options = {});
+// baseFaceCount, segmentCount, coefficientCount, componentCount; every checkpoint's endOffset
+// and coefficients; the binary32 fields of §4 and §6 as rounded for storage), which is why
+// `file` is not const; the caller supplies the rest, including checkpoint faces, vertices,
+// level and errorBound. K⁰ must already be numbered in its coded order (§15). On failure `out` is empty and
+// `file` is unchanged. Never throws.
+Status writeMrm(MrmFile& file, std::vector<std::uint8_t>& out);
 
 } // namespace mrmesh::format

@@ -1,4 +1,4 @@
-// The binary range decoder of spec/FORMAT-v2.md §R. Safe for untrusted input: every byte
+// The binary range decoder of spec/FORMAT.md §14. Safe for untrusted input: every byte
 // string decodes to some bit sequence with bounded work, bytes past the end read as 0, and
 // the two ways a string can be invalid (a first word no encoder writes, bytes the decoder
 // never reached) are reported by valid() and consumedExactly() rather than by undefined

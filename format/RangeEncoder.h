@@ -1,4 +1,4 @@
-// The binary range encoder matching RangeDecoder (spec/FORMAT-v2.md §R). Carries are
+// The binary range encoder matching RangeDecoder (spec/FORMAT.md §14). Carries are
 // propagated through a held byte and a run of pending 0xFF bytes, and finish() writes only
 // as many bytes as the decoder needs to land in the final interval: it picks the point of the
 // interval with the most trailing zero bytes and drops them, since the decoder reads zeros

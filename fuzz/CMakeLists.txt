@@ -18,7 +18,7 @@ if(MRMESH_FUZZ)
     message(FATAL_ERROR "MRMESH_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # Instrument the code under test, not only the target: coverage feedback must see the
-  # readers' branches. Draco and zstd are prebuilt system libraries and stay uninstrumented.
+  # readers' branches. Draco is a prebuilt system library and stays uninstrumented.
   foreach(lib mrmesh_decode mrmesh_mesh mrmesh_convert)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${MRMESH_FUZZ_FLAGS})
   endforeach()

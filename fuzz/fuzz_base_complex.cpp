@@ -1,4 +1,4 @@
-// The range-coded base complex (format/BaseComplexCoding.cpp, spec/FORMAT-v2.md §R.3) on
+// The range-coded base complex (format/BaseComplexCoding.cpp, spec/FORMAT.md §15) on
 // arbitrary bytes. Input: vertex count seed (u16), face count seed (u16), then the code. Every
 // input must give a status without crashing; an Ok result must be a valid K⁰, in its own coded
 // order (re-encoding it renumbers nothing), and must decode again from its re-encoding to the

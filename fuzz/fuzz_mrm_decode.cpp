@@ -1,21 +1,22 @@
 // Full decode (format/MrmReader.cpp, then codec/decode/: checkpoint choice, dequantization,
 // synthesis, adaptive triangulation, normals) of arbitrary bytes with a request the fuzzer
-// chooses. The input is 4 control bytes followed by the .mrm stream:
+// chooses, format version 2. The input is 4 control bytes followed by the .mrm stream:
 //   byte 0: bits 0-1 the LodMode, bit 2 set = uniform (not adaptive) output, bit 3 set =
 //           keep the stream's CRCs (clear: fuzz/RepairCrc.h recomputes them, so mutations
-//           reach the decoder; the header target covers checksum failures), bit 4 set =
-//           BASE and SEGM contents are uncompressed (fuzz/RawContents.h compresses them and
-//           fixes lengths, CRCs and the CKPT offsets)
+//           reach the range decoders of BASE and SEGM and the synthesis; the header target
+//           covers checksum failures); bits 4-7 are unused
 //   byte 1: the level (byte % 17 - 1, so -1 and 16 are out of range) and the tolerance's
 //           checkpoint (byte % checkpoints): its stored bound, scaled by byte 2 / 128
 //   bytes 2-3: the face budget, shifted left by byte 1 / 16
+// Version 2 has no compressed contents: BASE and SEGM are range-coded strings that a mutated
+// byte reaches directly once the CRCs are repaired, so there is no structure-aware form.
 // maxFaces is small so that each input stays fast; a file beyond it must be LimitExceeded,
 // never a large allocation. An Ok decode must fill buffers of the sizes it reports with
-// indices that address its vertices.
+// indices that address its vertices; adaptive output must have the face and vertex counts
+// that CKPT records for the decoded checkpoint (spec §6, §11), uniform output r·4^level faces.
 #include "codec/decode/Decoder.h"
 #include "format/MrmReader.h"
 #include "fuzz/MrmChecks.h"
-#include "fuzz/RawContents.h"
 #include "fuzz/RepairCrc.h"
 
 #include <cstdint>
@@ -43,9 +44,7 @@ decode::LodRequest requestFrom(const std::uint8_t* c, const format::MrmFile& fil
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < kControlBytes) return 0;
     const std::uint8_t* control = data;
-    std::vector<std::uint8_t> stream =
-        (control[0] & 16) != 0 ? fuzz::compressContents(data + kControlBytes, size - kControlBytes)
-                               : std::vector<std::uint8_t>(data + kControlBytes, data + size);
+    std::vector<std::uint8_t> stream(data + kControlBytes, data + size);
     if ((control[0] & 8) == 0) fuzz::repairChunkCrcs(stream);
     size = stream.size();
 
@@ -55,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const format::Status read = format::readMrm(stream.data(), size, file, readOptions);
     fuzz::checkNoSwallowedException(read);
     if (!read.ok()) return 0;
-    fuzz::checkReadFile(file, size);
+    fuzz::checkReadFile(file, stream.data(), size);
 
     const decode::LodRequest request = requestFrom(control, file);
     decode::DecodeOptions options;
@@ -74,6 +73,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                           "Complete decodes the last reached");
     MRMESH_FUZZ_CHECK(decoder.triangleCount() <= kMaxFaces, "the output respects maxFaces");
     MRMESH_FUZZ_CHECK(decoder.level() <= file.header.levels, "the output level exists");
+    if (options.adaptive && request.mode != decode::LodMode::Level) { // Level is always K^level
+        const format::Checkpoint& c = file.checkpoints[decoder.checkpoint()];
+        MRMESH_FUZZ_CHECK(decoder.triangleCount() == c.faces && decoder.vertexCount() == c.vertices,
+                          "adaptive output has the counts CKPT records");
+    } else {
+        MRMESH_FUZZ_CHECK(decoder.triangleCount() == std::uint64_t(file.header.baseFaceCount)
+                                                         << (2 * decoder.level()),
+                          "uniform output is K^level, r * 4^level faces");
+    }
+    MRMESH_FUZZ_CHECK(decoder.errorBound() == file.checkpoints[decoder.checkpoint()].errorBound,
+                      "the bound is the decoded checkpoint's");
     switch (request.mode) { // what each mode promises (codec/decode/Decoder.h)
     case decode::LodMode::Level:
         MRMESH_FUZZ_CHECK(decoder.level() == request.level, "Level gives K^level");

@@ -1,11 +1,13 @@
 // Streaming decode through the C API (codec/decode/mrmesh_decoder.h) with a chunking the
-// fuzzer chooses. The input is 2 control bytes followed by the .mrm stream: the bytes seed
-// the piece sizes (1..256) and pick, for each reached checkpoint, whether to decode it as it
-// arrives. Invariants: feeding in pieces gives exactly what readMrm gives for the same bytes
-// (the same status class and reached checkpoint after every piece; the chunking never
-// matters), every decode of a reached checkpoint succeeds or fails cleanly with buffers of the
-// reported sizes, a geomorph at t = 1 equals the fine positions, and a small memory limit is
-// honoured (the counting allocator never holds more than it).
+// fuzzer chooses, format version 2 (a piece boundary may fall inside a chunk's varint length,
+// which the reader must wait out rather than reject). The input is 2 control bytes followed by
+// the .mrm stream: the bytes seed the piece sizes (1..256) and pick, for each reached
+// checkpoint, whether to decode it as it arrives. Invariants: feeding in pieces gives exactly
+// what readMrm gives for the same bytes (the same status class and reached checkpoint after
+// every piece; the chunking never matters), every decode of a reached checkpoint succeeds or
+// fails cleanly with buffers of the reported sizes, a geomorph at t = 1 equals the fine
+// positions, and a small memory limit is honoured (the counting allocator never holds more
+// than it).
 #include "mrmesh_decoder.h"
 
 #include "format/MrmReader.h"

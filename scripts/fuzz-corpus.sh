@@ -1,16 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates the seed corpus fuzz/corpus/<target>/ from real files: the sample meshes of
 # data/ (and a coarse level of detail of spot, decoded from its encoding) converted to every
-# format the CLI writes, STL written here, .mrm encodings at a few tolerances with their
-# checkpoint prefixes and a cut-off chunk (for the decoder also with BASE and SEGM contents
-# decompressed, needing zstd), small licence-compatible files of the shared mesh
+# format the CLI writes, STL written here, .mrm encodings (format version 2) at a few
+# tolerances with their checkpoint prefixes and a cut-off chunk, the base complex code of each
+# of them, small licence-compatible files of the shared mesh
 # folder when it is present (fuzz/README.md lists them and their licences), and a few
 # hand-written files for syntax the writers never produce (ASCII and big-endian PLY, PLY
 # triangle strips and a non-keyword header line, OFF comments and colours, OBJ relative
 # indices and polygons, ASCII STL).
 #
-#   scripts/fuzz-corpus.sh [BUILD_DIR]   (default: build; needs BUILD_DIR/mrmesh,
-#                                         BUILD_DIR/bench/coefficient-coding and python3)
+#   scripts/fuzz-corpus.sh [BUILD_DIR]   (default: build; needs BUILD_DIR/mrmesh and python3)
 #
 # Seeds are kept small (≤ 64 KB each) so that the committed corpus stays a few hundred KB and
 # libFuzzer's mutations stay fast. The old corpus of every target is replaced; fuzz/crashes/
@@ -109,10 +108,29 @@ if len(ends) > 2:
     open(stem + ".cut.mrm", "wb").write(data[:(ends[1] + ends[2]) // 2])
 PY
 done
-# Base complex seeds: each file's K0 in the range-coded form of spec/FORMAT-v2.md §R.3
-# (fuzz/fuzz_base_complex.cpp), written by the bench tool that measures it.
+# Base complex seeds: each file's BASE payload, the range-coded K0 of spec/FORMAT.md §15,
+# behind the 4 count bytes of fuzz/fuzz_base_complex.cpp (m - 3 and r - 1 as u16, m and r
+# from HEAD). Version 2 stores the code as it is, so it is cut out of the file.
 for f in cat_1 cat_2 spot_1 spot_05; do
-  "$root/${1:-build}/bench/coefficient-coding" --base-seed "$corpus/base_complex/$f.base" "$work/$f.mrm"
+  python3 - "$work/$f.mrm" "$corpus/base_complex/$f.base" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+def varint(b, p):
+    v = s = 0
+    while True:
+        v |= (b[p] & 0x7f) << s; s += 7; p += 1
+        if b[p - 1] < 0x80: return v, p
+pos, chunks = 12, {}
+while pos < len(data):
+    n, q = varint(data, pos + 4)
+    chunks.setdefault(data[pos:pos + 4], data[q:q + n])
+    pos = q + n + 4
+head, base = chunks[b"HEAD"], chunks[b"BASE"]
+m, q = varint(head, 2)
+r, q = varint(head, q)
+if m - 3 < 4093 and r - 1 < 8192:
+    open(sys.argv[2], "wb").write(struct.pack("<HH", m - 3, r - 1) + base)
+PY
 done
 
 # Stream seeds: 2 control bytes (fuzz/fuzz_mrm_stream.cpp: the piece sizes' seed) before the file.
@@ -130,28 +148,6 @@ for f in "$corpus"/mrm_header/*.mrm; do
   printf '\x03\x00\xf4\x01' | cat - "$f" >"$corpus/mrm_decode/$name.faces500"
   printf '\x04\x00\x00\x00' | cat - "$f" >"$corpus/mrm_decode/$name.uniform"
 done
-# Structure-aware seeds (control bit 4): BASE and SEGM contents decompressed, which the target
-# compresses again (fuzz/RawContents.h).
-for f in "$corpus"/mrm_header/*.mrm; do
-  name=$(basename "$f" .mrm)
-  python3 - "$f" "$corpus/mrm_decode/$name.raw" <<'PY'
-import struct, subprocess, sys
-data = open(sys.argv[1], "rb").read()
-out, pos = bytearray(b"\x10\x00\x00\x00" + data[:12]), 12
-while pos + 12 <= len(data):
-    kind, n = data[pos:pos + 4], struct.unpack("<I", data[pos + 4:pos + 8])[0]
-    if pos + 12 + n > len(data): break
-    payload = data[pos + 8:pos + 8 + n]
-    unzstd = lambda b: subprocess.run(["zstd", "-dcq"], input=b, capture_output=True, check=True).stdout
-    if kind == b"BASE": payload = unzstd(payload)
-    if kind == b"SEGM" and n > 5: payload = payload[:5] + unzstd(payload[5:])
-    out += kind + struct.pack("<I", len(payload)) + payload + b"\0\0\0\0"  # CRC: the target rewrites it
-    pos += 12 + n
-out += data[pos:]
-open(sys.argv[2], "wb").write(out)
-PY
-done
-
 # ---- the shared meshes: small files whose licence allows copying (fuzz/README.md) ----
 if [ -d "$shared" ]; then
   for f in draco_deg_faces draco_degenerate_mesh draco_isolated_triangles draco_multiple_tetrahedrons \

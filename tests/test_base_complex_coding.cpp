@@ -1,4 +1,4 @@
-// The range-coded base complex of spec/FORMAT-v2.md §R.3 (format/BaseComplexCoding.h): exact
+// The range-coded base complex of spec/FORMAT.md §15 (format/BaseComplexCoding.h): exact
 // round trips up to the stated renumbering on every kind of topology, the code's size on
 // shapes whose cost is known, and the decoder on strings no encoder wrote.
 #include "format/Allocation.h"
@@ -211,7 +211,7 @@ TEST_CASE("baseComplexDecoderOnHostileBytesGivesAValidComplexOrAnError") {
 }
 
 TEST_CASE("baseComplexCodeMatchesTheSpecsTestVector") {
-    // spec/FORMAT-v2.md §R.4, vector 2: a tetrahedron, m = r = 4.
+    // spec/FORMAT.md §17.2, vector 2: a tetrahedron, m = r = 4.
     const std::vector<std::uint8_t> expected = {0x8F, 0xF6, 0xE6, 0x43, 0x9D, 0xB1, 0xA4,
                                                 0xD8, 0x5C, 0xC0, 0x60, 0x80, 0x49};
     BaseComplexChunk base;

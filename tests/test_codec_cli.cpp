@@ -100,7 +100,7 @@ TEST_CASE("encodeStatsAndInfoReportTheDocumentedFields") {
     CHECK(e.info["checkpoints"].back()["bytes"].get<long long>() < (long long)fs::file_size(e.mrm));
     CliResult text = runCli({"info", e.mrm.string()});
     CHECK(text.exitCode == 0);
-    CHECK(text.out.find("format version 1") != std::string::npos);
+    CHECK(text.out.find("format version 2") != std::string::npos);
 }
 
 TEST_CASE("everyCheckpointOfTheSampleMeshesIsWithinItsStoredBound") {

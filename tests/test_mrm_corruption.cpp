@@ -6,16 +6,22 @@
 // - Every truncation decodes exactly the last checkpoint it reaches (with the CKPT face and
 //   vertex counts) or is Truncated before the end of CKPT.
 // - Every single-bit flip and every single-byte corruption (the byte XOR each of 1..255) is
-//   detected: none reads as Ok. The reasons (spec §2, §3, §6): the preamble is checked
+//   detected: none reads as Ok. The reasons (spec §2, §3, §6, §13): the preamble is checked
 //   exactly (signature: BadSignature; version: UnsupportedVersion); the CRC-32 covers every
 //   chunk's type and payload, ancillary ones included, and detects every error confined to
-//   32 bits, so a damaged type, payload or CRC byte is a ChecksumMismatch; a damaged length
-//   field moves the chunk's end, so the CRC is read from the wrong bytes (ChecksumMismatch),
-//   or the chunk runs past the data, which before CKPT is Truncated and after it contradicts
-//   the table's endOffset (Invalid), or the length passes the 2^31 limit (LimitExceeded). The
-//   file has no padding and no bytes after MEND, so no byte is exempt.
+//   32 bits, so a damaged type, payload or CRC byte is a ChecksumMismatch. The length, a
+//   varint of 1 to 5 bytes after the type, is not covered by the CRC: a damaged length byte
+//   breaks the varint rules (Invalid), passes the 2^31 limit (LimitExceeded), or moves the
+//   chunk's end, so the CRC is read from the wrong bytes (ChecksumMismatch) or the chunk runs
+//   past the data, which before CKPT is Truncated and after it contradicts the table's
+//   endOffset (Invalid). The file has no padding and no bytes after MEND, so no byte is
+//   exempt.
+// - Mutations of the range-coded BASE and SEGM payloads behind valid CRCs (nothing in a
+//   version 2 file is decompressed, so the decoders see the mutated bits directly) are either
+//   rejected or decode to a usable mesh with the counts CKPT promised.
 // - A checksum mismatch and an unknown version each have their own code.
 #include "codec/decode/Decoder.h"
+#include "format/ByteIO.h"
 #include "format/ChunkLayout.h"
 #include "format/MrmReader.h"
 #include "support/MrmFixtures.h"
@@ -24,8 +30,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -37,7 +45,7 @@ using namespace mrmesh::test;
 
 namespace {
 
-// cat_head.obj encoded once per test process: 7 levels, about 1.6 KB.
+// cat_head.obj encoded once per test process: 6 levels, about 1 KB.
 const std::vector<std::uint8_t>& catHeadMrm() {
     static const std::vector<std::uint8_t> bytes = [] {
         const auto path = scratchDir("corruption") / "cat_head.mrm";
@@ -95,22 +103,57 @@ Outcome readAndDecode(const std::vector<std::uint8_t>& bytes) {
     return readAndDecode(bytes.data(), bytes.size(), file);
 }
 
-enum class Role { Signature, Version, Framed, Length }; // Framed: a chunk's type, payload or CRC
+// Where a chunk's fields lie, from the stream's own framing (the length is a varint of 1 to 5
+// bytes, so nothing after the first chunk has a fixed offset).
+struct ChunkSpan {
+    ChunkType type{};
+    std::size_t start = 0, lengthBytes = 0, payloadSize = 0;
+    std::size_t payloadStart() const { return start + 4 + lengthBytes; }
+    std::size_t end() const { return payloadStart() + payloadSize + 4; }
+};
+
+std::vector<ChunkSpan> framing(const std::vector<std::uint8_t>& bytes) {
+    std::vector<ChunkSpan> spans;
+    std::size_t pos = kPreambleSize;
+    while (pos < bytes.size()) {
+        REQUIRE(bytes.size() - pos >= kMinChunkSize);
+        ChunkSpan s;
+        std::memcpy(s.type.data(), &bytes[pos], 4);
+        s.start = pos;
+        ByteReader r(&bytes[pos + 4], std::min<std::size_t>(5, bytes.size() - pos - 4));
+        std::uint32_t length;
+        REQUIRE(r.varint(length));
+        s.lengthBytes = r.position();
+        s.payloadSize = length;
+        REQUIRE(s.end() <= bytes.size());
+        spans.push_back(s);
+        pos = s.end();
+    }
+    REQUIRE(pos == bytes.size()); // nothing after MEND: every byte belongs to the preamble or a chunk
+    return spans;
+}
+
+// Framed: a chunk's type, payload or CRC. A length byte is before or after the checkpoint
+// table depending on its chunk.
+enum class Role { Signature, Version, Framed, LengthBeforeTable, LengthAfterTable };
 
 std::vector<Role> byteRoles(const std::vector<std::uint8_t>& bytes) {
     std::vector<Role> role(bytes.size(), Role::Framed);
     for (std::size_t b = 0; b < kPreambleSize; ++b) role[b] = b < 8 ? Role::Signature : Role::Version;
-    std::size_t start = kPreambleSize;
-    for (std::size_t end : chunkEnds(bytes)) {
-        for (std::size_t b = start + 4; b < start + 8; ++b) role[b] = Role::Length;
-        start = end;
+    bool afterTable = false;
+    std::size_t lengthBytes = 0;
+    for (const ChunkSpan& c : framing(bytes)) {
+        for (std::size_t b = c.start + 4; b < c.payloadStart(); ++b)
+            role[b] = afterTable ? Role::LengthAfterTable : Role::LengthBeforeTable, ++lengthBytes;
+        afterTable = afterTable || c.type == kCkpt;
     }
-    REQUIRE(start == bytes.size()); // nothing after MEND: every byte belongs to the preamble or a chunk
+    REQUIRE(afterTable);
+    REQUIRE(lengthBytes > 0);
     return role;
 }
 
 // The detection rule of the file comment for a damaged byte of the given role. A plain
-// predicate, asserted only when it fails: the corruption loops decode about 400 000 files.
+// predicate, asserted only when it fails: the corruption loops decode about 250 000 files.
 bool detectedAsExpected(StatusCode code, Role role) {
     switch (role) {
     case Role::Signature:
@@ -119,9 +162,12 @@ bool detectedAsExpected(StatusCode code, Role role) {
         return code == StatusCode::UnsupportedVersion;
     case Role::Framed:
         return code == StatusCode::ChecksumMismatch;
-    case Role::Length:
+    case Role::LengthBeforeTable:
         return code == StatusCode::ChecksumMismatch || code == StatusCode::Truncated ||
                code == StatusCode::Invalid || code == StatusCode::LimitExceeded;
+    case Role::LengthAfterTable: // a damaged header never passes for a prefix once the table is known
+        return code == StatusCode::ChecksumMismatch || code == StatusCode::Invalid ||
+               code == StatusCode::LimitExceeded;
     }
     return false;
 }
@@ -190,11 +236,53 @@ TEST_CASE("everySingleByteCorruptionOfARealFileIsDetected") {
     CHECK(checkEveryCorruption(masks) == 255 * catHeadMrm().size());
 }
 
+TEST_CASE("mutationsOfARealFilesRangeCodedPayloadsBehindValidChecksumsAreRejectedOrDecode") {
+    // Each bit of the BASE and SEGM strings flipped, the chunk framed again with a fresh CRC
+    // (its size, so every offset, is unchanged): the damage reaches the range decoders of §15
+    // and §16 and, when the reader accepts it, the synthesis. readAndDecode asserts that an Ok
+    // outcome is a usable mesh with the face and vertex counts of its CKPT checkpoint.
+    const auto& bytes = catHeadMrm();
+    const auto chunks = splitChunks(bytes);
+    std::size_t segments = 0, mutations = 0, okOutcomes = 0;
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+        if (chunks[c].type != kBase && chunks[c].type != kSegm) continue;
+        segments += chunks[c].type == kSegm;
+        CAPTURE(c);
+        std::size_t rejected = 0;
+        const std::size_t n = chunks[c].payload.size();
+        auto edited = chunks;
+        for (std::size_t b = 0; b < n; ++b)
+            for (int bit = 0; bit < 8; ++bit) {
+                edited[c].payload[b] = std::uint8_t(chunks[c].payload[b] ^ (1u << bit));
+                const StatusCode code = readAndDecode(joinChunks(edited, false)).code;
+                ++mutations;
+                if (code == StatusCode::Ok) {
+                    ++okOutcomes;
+                } else {
+                    ++rejected;
+                    if (code != StatusCode::Invalid) {
+                        CAPTURE(b);
+                        CAPTURE(bit);
+                        FAIL_CHECK("a checksum-valid mutation reported as " << statusCodeName(code));
+                    }
+                }
+                edited[c].payload[b] = chunks[c].payload[b];
+            }
+        if (n > 0) CHECK(rejected > 0);
+    }
+    CHECK(segments >= 4);
+    MESSAGE(okOutcomes << " of " << mutations << " checksum-valid payload mutations decoded");
+    CHECK(okOutcomes < mutations);
+}
+
 TEST_CASE("aChecksumMismatchAndAnUnknownVersionHaveTheirOwnCodes") {
     const auto& bytes = catHeadMrm();
-    const auto ends = chunkEnds(bytes); // HEAD name BASE CKPT SEGM… MEND
-    REQUIRE(ends.size() >= 6);
-    for (std::uint32_t version : {0u, kFormatVersion + 1, 0xFFFFFFFFu}) {
+    const auto spans = framing(bytes); // HEAD name BASE CKPT SEGM… MEND
+    REQUIRE(spans.size() >= 6);
+    REQUIRE(spans.back().type == kMend);
+    const std::size_t ends[] = {spans[0].end(), spans[spans.size() - 2].end()};
+    // Version 1 is the superseded pre-release format (§3, §18); 0 and above 2 are unknown.
+    for (std::uint32_t version : {0u, 1u, kFormatVersion + 1, 0xFFFFFFFFu}) {
         CAPTURE(version);
         auto v = bytes;
         putU32(v, 8, version);
@@ -202,7 +290,7 @@ TEST_CASE("aChecksumMismatchAndAnUnknownVersionHaveTheirOwnCodes") {
     }
     // A stored CRC changed, in HEAD and in the last SEGM: the chunk is whole, so it is a
     // mismatch, not a prefix that stops before it.
-    for (std::size_t end : {ends[0], ends[ends.size() - 2]}) {
+    for (std::size_t end : ends) {
         CAPTURE(end);
         auto c = bytes;
         c[end - 1] ^= 0x40;

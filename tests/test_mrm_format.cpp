@@ -1,8 +1,10 @@
 // The .mrm container (spec/FORMAT.md §2-§8, §13): byte primitives, CRC-32, the writer's
 // validation, exact round trips, and the reader's rule checks, each on a small hand-built
 // file with one rule broken at a time (CRCs recomputed, so the rule itself is what fails).
+#include "format/BaseComplexCoding.h"
 #include "format/ByteIO.h"
 #include "format/ChunkLayout.h"
+#include "format/CoefficientCoding.h"
 #include "format/Crc32.h"
 #include "format/MrmReader.h"
 #include "format/MrmWriter.h"
@@ -15,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -42,30 +45,40 @@ std::vector<std::uint8_t> withChunk(const ChunkType& type, std::size_t nth,
     return joinChunks(chunks, fixOffsets);
 }
 
+// HEAD of the octahedron file (J = 2, one-byte varints): wavelet, J, m, r, S at 0-4; the box
+// as f32 at 5-28; epsilon1 at 29 and epsilon2 at 33 (f32); origin at 37, 45, 53 and baseStep
+// at 61 (f64); level 0's flag at 69 and step at 70, level 1's at 78 and 79. 87 bytes.
+constexpr std::size_t kHeadBoxMin = 5, kHeadBoxMax = 17, kHeadEpsilon1 = 29, kHeadEpsilon2 = 33,
+                      kHeadOrigin = 37, kHeadBaseStep = 61, kHeadFlag0 = 69, kHeadStep0 = 70, kHeadStep1 = 79;
+
 std::vector<std::uint8_t> withHeadF64(std::size_t at, double v) {
     return withChunk(kHead, 0, [&](auto& p) { putF64(p, at, v); });
 }
-
-// BASE rebuilt from raw content, so faces and positions can break §5 on purpose.
-std::vector<std::uint8_t> withBaseContent(const std::vector<std::uint8_t>& content) {
-    return withChunk(kBase, 0, [&](auto& p) { p = zstdFrame(content); });
+std::vector<std::uint8_t> withHeadF32(std::size_t at, float v) {
+    return withChunk(kHead, 0, [&](auto& p) { putF32(p, at, v); });
+}
+// HEAD with the varint at `at` (one byte in the fixture) replaced by v.
+std::vector<std::uint8_t> withHeadVarint(std::size_t at, std::uint32_t v) {
+    return withChunk(kHead, 0, [&](auto& p) {
+        std::vector<std::uint8_t> b;
+        ByteWriter(b).varint(v);
+        p.erase(p.begin() + std::ptrdiff_t(at));
+        p.insert(p.begin() + std::ptrdiff_t(at), b.begin(), b.end());
+    });
 }
 
-std::vector<std::uint8_t> baseContent(const std::vector<std::array<std::uint32_t, 3>>& faces,
-                                      const std::vector<std::array<std::int32_t, 3>>& deltas) {
-    std::vector<std::uint8_t> content;
-    ByteWriter w(content);
-    for (const auto& f : faces)
-        for (auto c : f) w.varint(c);
-    for (const auto& d : deltas)
-        for (auto c : d) w.svarint(c);
-    return content;
+// The octahedron file with its checkpoint table edited as records (offsets left as edited).
+std::vector<std::uint8_t> withCheckpoints(const std::function<void(std::vector<CheckpointRecord>&)>& edit) {
+    return withChunk(
+        kCkpt, 0,
+        [&](auto& p) {
+            std::vector<CheckpointRecord> records;
+            REQUIRE(parseCheckpointTable(p, records));
+            edit(records);
+            p = checkpointTable(records);
+        },
+        false);
 }
-
-const std::vector<std::array<std::uint32_t, 3>> kOctaFaces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                                              {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-const std::vector<std::array<std::int32_t, 3>> kOctaDeltas = {{2, 0, 0},  {-4, 0, 0}, {2, 2, 0},
-                                                              {0, -4, 0}, {0, 2, 2},  {0, 0, -4}};
 
 // Bit patterns, not values: the round trip is exact, and NaN must compare equal to itself here.
 std::uint64_t bits(double v) {
@@ -276,8 +289,8 @@ TEST_CASE("writeMrmFillsCountsEndOffsetsAndCumulativeCoefficients") {
     REQUIRE(chunks.size() == std::size(order));
     for (std::size_t i = 0; i < chunks.size(); ++i) CHECK(describe(chunks[i].type) == describe(order[i]));
     for (int k = 0; k <= 5; ++k) CHECK(f.checkpoints[k].endOffset == ends[3 + k]);
-    CHECK(chunks[4].payload.size() > 5);
-    CHECK(chunks[7].payload.size() == 5); // the empty segment carries no zstd frame
+    CHECK(!chunks[4].payload.empty());
+    CHECK(chunks[7].payload.empty()); // the empty segment is an empty string
     CHECK(std::string(chunks[1].payload.begin(), chunks[1].payload.end()) == "octahedron.obj");
 }
 
@@ -348,18 +361,52 @@ TEST_CASE("writeMrmRefusesInvalidInputWithInvalidAndLeavesFileAndOutputUntouched
     refuses([](MrmFile& f) { f.base.faces[0] = {0, 4, 2}; }, "base complex"); // flipped face
     refuses([](MrmFile& f) { f.base.faces[0] = {0, 0, 4}; }, "repeats a corner");
     refuses([](MrmFile& f) { f.base.positions.push_back({0, 0, 0}); }, "on no face");
+    refuses([](MrmFile& f) { std::swap(f.base.faces[0], f.base.faces[1]); }, "coded order");
     refuses(
         [](MrmFile& f) {
-            f.base.positions[1] = {INT32_MIN, 0, 0}, f.base.positions[0] = {INT32_MAX, 0, 0};
+            f.base.faces[0] = {f.base.faces[0][1], f.base.faces[0][2], f.base.faces[0][0]};
         },
-        "int32 delta");
+        "coded order");
+    refuses([](MrmFile& f) { f.checkpoints[3].errorBound = 1e39; }, "binary32");
+    refuses([](MrmFile& f) { f.header.boxMax[2] = 1e39; }, "binary32");
+    refuses([](MrmFile& f) { f.checkpoints[2].faces = 19; }, "decrease");
     refuses([](MrmFile& f) { f.name = std::string(1025, 'a'); }, "1024");
     refuses([](MrmFile& f) { f.name = "bad\xC0\xAF"; }, "UTF-8");
     refuses([](MrmFile& f) { f.header.wavelet = Wavelet(2); }, "wavelet");
+}
 
+TEST_CASE("writeMrmRoundsBinary32FieldsSoThatBoundsNeverShrinkAndTheBoxStillContains") {
     MrmFile f = octahedronFile();
-    std::vector<std::uint8_t> out;
-    CHECK(writeMrm(f, out, WriteOptions{1000}).code == StatusCode::Invalid);
+    const double bound = 0.1 + 1e-12, lo = -1.0 - 1e-9, hi = 1.0 / 3.0, eps = 0.001;
+    f.checkpoints[4].errorBound = bound;
+    f.header.boxMin[0] = lo;
+    f.header.boxMax[0] = hi;
+    f.header.epsilon1 = eps;
+    std::vector<std::uint8_t> bytes;
+    REQUIRE(writeMrm(f, bytes).ok());
+    MrmFile back;
+    REQUIRE(readBytes(bytes, back).ok());
+    checkSameFile(f, back); // the writer reports what it stored
+    CHECK(back.checkpoints[4].errorBound >= bound);
+    CHECK(double(float(back.checkpoints[4].errorBound)) == back.checkpoints[4].errorBound);
+    CHECK(back.checkpoints[4].errorBound - bound < 1e-7 * bound);
+    CHECK(back.header.boxMin[0] <= lo);
+    CHECK(back.header.boxMax[0] >= hi);
+    CHECK(back.header.epsilon1 >= eps);
+    CHECK(std::nextafter(float(back.header.epsilon1), 0.0f) < eps); // the nearest float above, not further
+}
+
+TEST_CASE("writeMrmStoresALevelStepEqualToBaseStepInOneByte") {
+    MrmFile f = octahedronFile();
+    f.header.levelStep = {f.header.baseStep, 0.25};
+    const auto bytes = writeOrFail(f);
+    const auto head = splitChunks(bytes)[0].payload;
+    REQUIRE(head.size() == 87 - 8);
+    CHECK(head[kHeadFlag0] == 0);
+    CHECK(head[kHeadFlag0 + 1] == 1);
+    MrmFile back;
+    REQUIRE(readBytes(bytes, back).ok());
+    CHECK(bits(back.header.levelStep) == bits(std::vector<double>{f.header.baseStep, 0.25}));
 }
 
 TEST_CASE("readMrmSkipsUnknownAncillaryChunksWhereverTheyAppear") {
@@ -411,9 +458,11 @@ TEST_CASE("readMrmRejectsUnknownCriticalChunkAsUnsupported") {
     CHECK(readCode(joinChunks(edited)) == StatusCode::Invalid);
 }
 
-TEST_CASE("readMrmRejectsVersions0And2AsUnsupportedAndAForeignSignature") {
+TEST_CASE("readMrmRejectsVersions0And1And3AsUnsupportedAndAForeignSignature") {
     const auto chunks = splitChunks(writeOrFail(octahedronFile()));
-    CHECK(readCode(joinChunks(chunks, true, 2)) == StatusCode::UnsupportedVersion);
+    CHECK(readCode(joinChunks(chunks, true, 2)) == StatusCode::Ok);
+    CHECK(readCode(joinChunks(chunks, true, 1)) == StatusCode::UnsupportedVersion); // the pre-release format
+    CHECK(readCode(joinChunks(chunks, true, 3)) == StatusCode::UnsupportedVersion);
     CHECK(readCode(joinChunks(chunks, true, 0)) == StatusCode::UnsupportedVersion);
     CHECK(readCode(joinChunks(chunks, true, 0xFFFFFFFFu)) == StatusCode::UnsupportedVersion);
     auto bytes = writeOrFail(octahedronFile());
@@ -451,96 +500,114 @@ TEST_CASE("readMrmRejectsCriticalChunksMissingRepeatedOrOutOfOrder") {
 }
 
 TEST_CASE("readMrmRejectsHeadFieldsOutsideTheirRanges") {
+    CHECK(readCode(withChunk(kHead, 0, [](auto&) {})) == StatusCode::Ok);
     CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[0] = 2; })) == StatusCode::Invalid);  // wavelet
     CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[1] = 16; })) == StatusCode::Invalid); // J > 15
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[1] = 3; })) ==
-          StatusCode::Invalid); // length ≠ 124 + 8J
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[2] = 1; })) == StatusCode::Invalid); // reserved
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 4, 2); })) == StatusCode::Invalid);
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 4, (1u << 24) + 1); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 8, 0); })) == StatusCode::Invalid);
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 8, (1u << 24) + 1); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 16, 1); })) == StatusCode::Invalid); // S < J
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 16, (1u << 16) + 1); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU64(p, 20, 13); })) == StatusCode::Invalid);
-    CHECK(readCode(withHeadF64(28, 1.5)) == StatusCode::Invalid);        // boxMin.x > boxMax.x
-    CHECK(readCode(withHeadF64(60, NAN)) == StatusCode::Invalid);        // boxMax.y
-    CHECK(readCode(withHeadF64(76, -1e-9)) == StatusCode::Invalid);      // epsilon1
-    CHECK(readCode(withHeadF64(84, INFINITY)) == StatusCode::Invalid);   // epsilon2
-    CHECK(readCode(withHeadF64(100, -INFINITY)) == StatusCode::Invalid); // origin.y
-    CHECK(readCode(withHeadF64(116, 0.0)) == StatusCode::Invalid);       // baseStep
-    CHECK(readCode(withHeadF64(132, -0.5)) == StatusCode::Invalid);      // levelStep[1]
-    CHECK(readCode(withHeadF64(124, NAN)) == StatusCode::Invalid);       // levelStep[0]
-    // Informative fields may hold anything.
-    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { putU32(p, 12, 77); })) == StatusCode::Ok);
-    CHECK(readCode(withHeadF64(84, 0.0)) == StatusCode::Ok);
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[1] = 3; })) == StatusCode::Invalid);  // a third step
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p.push_back(0); })) == StatusCode::Invalid);
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p.pop_back(); })) == StatusCode::Invalid);
+    CHECK(readCode(withHeadVarint(2, 2)) == StatusCode::Invalid); // m < 3
+    CHECK(readCode(withHeadVarint(2, (1u << 24) + 1)) == StatusCode::Invalid);
+    CHECK(readCode(withHeadVarint(3, 0)) == StatusCode::Invalid); // r
+    CHECK(readCode(withHeadVarint(3, (1u << 24) + 1)) == StatusCode::Invalid);
+    CHECK(readCode(withHeadVarint(4, 1)) == StatusCode::Invalid); // S < J
+    CHECK(readCode(withHeadVarint(4, (1u << 16) + 1)) == StatusCode::Invalid);
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[2] = 0x86; })) ==
+          StatusCode::Invalid);                                                      // varint runs on
+    CHECK(readCode(withHeadF32(kHeadBoxMin, 1.5f)) == StatusCode::Invalid);          // boxMin.x > boxMax.x
+    CHECK(readCode(withHeadF32(kHeadBoxMax + 4, NAN)) == StatusCode::Invalid);       // boxMax.y
+    CHECK(readCode(withHeadF32(kHeadEpsilon1, -1e-9f)) == StatusCode::Invalid);      // epsilon1
+    CHECK(readCode(withHeadF32(kHeadEpsilon2, INFINITY)) == StatusCode::Invalid);    // epsilon2
+    CHECK(readCode(withHeadF64(kHeadOrigin + 8, -INFINITY)) == StatusCode::Invalid); // origin.y
+    CHECK(readCode(withHeadF64(kHeadBaseStep, 0.0)) == StatusCode::Invalid);         // baseStep
+    CHECK(readCode(withHeadF64(kHeadStep1, -0.5)) == StatusCode::Invalid);           // levelStep[1]
+    CHECK(readCode(withHeadF64(kHeadStep0, NAN)) == StatusCode::Invalid);            // levelStep[0]
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[kHeadFlag0] = 2; })) == StatusCode::Invalid);
+    // Flag 0 with the f64 still there: its first byte is read as level 1's flag.
+    CHECK(readCode(withChunk(kHead, 0, [](auto& p) { p[kHeadFlag0] = 0; })) == StatusCode::Invalid);
+    // Informative fields may hold anything valid.
+    CHECK(readCode(withHeadF32(kHeadEpsilon2, 0.0f)) == StatusCode::Ok);
 }
 
-TEST_CASE("readMrmRejectsBaseThatBreaksTheBaseComplexRules") {
-    CHECK(readCode(withBaseContent(baseContent(kOctaFaces, kOctaDeltas))) == StatusCode::Ok);
-    auto faces = kOctaFaces;
-    faces[3] = {3, 0, 6}; // corner ≥ m
-    CHECK(readCode(withBaseContent(baseContent(faces, kOctaDeltas))) == StatusCode::Invalid);
-    faces = kOctaFaces;
-    faces[3] = {0, 3, 4}; // edge traversed twice in one direction
-    CHECK(readCode(withBaseContent(baseContent(faces, kOctaDeltas))) == StatusCode::Invalid);
-    faces = kOctaFaces;
-    faces[3] = {3, 3, 4};
-    CHECK(readCode(withBaseContent(baseContent(faces, kOctaDeltas))) == StatusCode::Invalid);
-    auto content = baseContent(kOctaFaces, kOctaDeltas);
-    content.push_back(0); // trailing byte
-    CHECK(readCode(withBaseContent(content)) == StatusCode::Invalid);
-    content.resize(content.size() - 2); // one varint short
-    CHECK(readCode(withBaseContent(content)) == StatusCode::Invalid);
-    auto deltas = kOctaDeltas;
-    deltas[0] = {INT32_MAX, 0, 0};
-    deltas[1] = {1, 0, 0}; // partial sum leaves int32
-    CHECK(readCode(withBaseContent(baseContent(kOctaFaces, deltas))) == StatusCode::Invalid);
-    auto noSize =
-        withChunk(kBase, 0, [](auto& p) { p = zstdFrame(baseContent(kOctaFaces, kOctaDeltas), false); });
+TEST_CASE("readMrmDerivesComponentAndCoefficientCountsThatHeadNoLongerStores") {
+    MrmFile back;
+    REQUIRE(readBytes(writeOrFail(octahedronFile()), back).ok());
+    CHECK(back.header.componentCount == 1);
+    CHECK(back.header.coefficientCount == 12);
+}
+
+TEST_CASE("readMrmRejectsBaseThatIsNotTheCodeOfAComplexWithTheHeadersCounts") {
+    const auto chunks = splitChunks(writeOrFail(octahedronFile()));
+    const std::vector<std::uint8_t> code = chunks[2].payload;
+    auto withBase = [&](std::vector<std::uint8_t> payload) {
+        return withChunk(kBase, 0, [&](auto& p) { p = payload; });
+    };
+    CHECK(readCode(withBase(code)) == StatusCode::Ok);
+    // Five more bytes are past the four that the decoder may read beyond the code (§14.3).
+    auto longer = code;
+    longer.insert(longer.end(), {0x5A, 0x5A, 0x5A, 0x5A, 0x5A});
+    CHECK(readCode(withBase(longer)) == StatusCode::Invalid);
+    CHECK(readCode(withBase(std::vector<std::uint8_t>(
+              code.begin(), code.begin() + std::ptrdiff_t(code.size() / 2)))) == StatusCode::Invalid);
+    CHECK(readCode(withBase({})) == StatusCode::Invalid);
+    CHECK(readCode(withBase({0xFF, 0xFF, 0xFF, 0xFF, 0x12})) == StatusCode::Invalid);
+    CHECK(readCode(withBase({1, 2, 3})) == StatusCode::Invalid);
+    // A valid code of another complex: a tetrahedron where HEAD says 6 vertices and 8 faces.
+    BaseComplexChunk tetra;
+    tetra.faces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    tetra.positions = {{0, 0, 0}, {100, 0, 0}, {0, 100, 0}, {0, 0, 100}};
+    std::vector<std::uint8_t> tetraCode;
+    BaseComplexOrder order;
+    REQUIRE(encodeBaseComplex(tetra, tetraCode, order).ok());
     MrmFile out;
-    Status s = readBytes(noSize, out);
+    const Status s = readBytes(withBase(tetraCode), out);
     CHECK(s.code == StatusCode::Invalid);
-    CHECK(s.message.find("content size") != std::string::npos);
-    auto twoFrames = withChunk(kBase, 0, [](auto& p) {
-        auto extra = zstdFrame({0});
-        p.insert(p.end(), extra.begin(), extra.end());
-    });
-    CHECK(readCode(twoFrames) == StatusCode::Invalid);
-    CHECK(readCode(withChunk(kBase, 0, [](auto& p) { p = {1, 2, 3}; })) == StatusCode::Invalid);
+    CHECK(s.message.find("BASE") != std::string::npos);
 }
 
 TEST_CASE("readMrmRejectsCheckpointTableThatDisagreesWithTheSegments") {
-    auto record = [](int k, std::size_t field) { return std::size_t(k) * kCheckpointSize + field; };
-    auto ckpt = [](const std::function<void(std::vector<std::uint8_t>&)>& edit) {
-        return withChunk(kCkpt, 0, edit, false);
-    };
-    CHECK(readCode(ckpt([](auto&) {})) == StatusCode::Ok);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(0, 0), getU64(p, 0) + 1); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(2, 0), getU64(p, record(2, 0)) - 1); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(5, 0), getU64(p, record(5, 0)) + 1); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(2, 0), getU64(p, record(1, 0))); })) ==
-          StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(0, 8), 1); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(2, 8), 8); })) ==
-          StatusCode::Invalid); // count 4+4 vs 3
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(2, 8), 3); })) == StatusCode::Invalid);  // decreases
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(5, 8), 13); })) == StatusCode::Invalid); // ≠ HEAD
-    CHECK(readCode(ckpt([&](auto& p) { p[record(0, 32)] = 0; })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { p[record(2, 32)] = 1; })) == StatusCode::Invalid); // ≠ segment
-    CHECK(readCode(ckpt([&](auto& p) { p[record(3, 32)] = 0; })) == StatusCode::Invalid); // ≠ segment
-    CHECK(readCode(ckpt([&](auto& p) { p[record(5, 32)] = 2; })) == StatusCode::Invalid); // ≥ J
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(0, 16), 9); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(0, 24), 5); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putF64(p, record(4, 33), -1); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putF64(p, record(4, 33), NAN); })) == StatusCode::Invalid);
-    CHECK(readCode(ckpt([&](auto& p) { putU64(p, record(4, 16), 1); })) == StatusCode::Ok); // not checkable
-    CHECK(readCode(ckpt([&](auto& p) { p.pop_back(); })) == StatusCode::Invalid);           // 41·(S+1)
+    CHECK(readCode(withCheckpoints([](auto&) {})) == StatusCode::Ok);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[0].errorBound = -1; })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[4].errorBound = NAN; })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[4].errorBound = INFINITY; })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[2].segmentBytes -= 1; })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[5].segmentBytes += 1; })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[4].segmentBytes = 8; })) == StatusCode::Invalid); // < 9
+    CHECK(readCode(withCheckpoints([](auto& c) { c[1].count = 13; })) == StatusCode::Invalid);       // > E_0
+    CHECK(readCode(withCheckpoints([](auto& c) { c[2].count = 0; })) ==
+          StatusCode::Invalid); // data, no count
+    CHECK(readCode(withCheckpoints([](auto& c) { c[5].levelIncrease = 1; })) ==
+          StatusCode::Invalid); // level 2
+    CHECK(readCode(withCheckpoints([](auto& c) {
+              c[1].levelIncrease = 1; // levels 1, 1, 1, 1, 1: none of level 0
+              c[3].levelIncrease = 0;
+          })) == StatusCode::Invalid);
+    CHECK(readCode(withCheckpoints([](auto& c) { c[1].facesIncrease = ~std::uint64_t(0) - 3; })) ==
+          StatusCode::Invalid); // faces past 2^64
+    CHECK(readCode(withCheckpoints([](auto& c) { c.pop_back(); })) == StatusCode::Invalid);
+    CHECK(readCode(withChunk(
+              kCkpt, 0, [](auto& p) { p.push_back(0); }, false)) == StatusCode::Invalid);
+    CHECK(readCode(withChunk(
+              kCkpt, 0, [](auto& p) { p.pop_back(); }, false)) == StatusCode::Invalid);
+    // Faces and vertices are what the encoder measured; the reader cannot check them.
+    CHECK(readCode(withCheckpoints([](auto& c) { c[3].facesIncrease += 5; })) == StatusCode::Ok);
+}
+
+TEST_CASE("readMrmReadsTheCheckpointTableAsTheWriterFilledIt") {
+    MrmFile f = octahedronFile();
+    const auto bytes = writeOrFail(f);
+    MrmFile written = f;
+    std::vector<std::uint8_t> again;
+    REQUIRE(writeMrm(written, again).ok());
+    MrmFile back;
+    REQUIRE(readBytes(bytes, back).ok());
+    const auto ends = chunkEnds(bytes);
+    for (int k = 0; k <= 5; ++k) {
+        CAPTURE(k);
+        CHECK(back.checkpoints[k].endOffset == ends[3 + k]);
+        CHECK(back.checkpoints[k].faces == written.checkpoints[k].faces);
+        CHECK(back.checkpoints[k].vertices == written.checkpoints[k].vertices);
+    }
 }
 
 TEST_CASE("readMrmRejectsSegmentsThatBreakTheSegmentRules") {
@@ -548,37 +615,63 @@ TEST_CASE("readMrmRejectsSegmentsThatBreakTheSegmentRules") {
         return withChunk(kSegm, nth, [&](auto& p) { p = payload; });
     };
     // The fixture's own segment 2, rebuilt by the test: accepted.
-    CHECK(readCode(segm(1, segmentPayload(0, {1, 2, 7}, {{0, 0, -1}, {12345, 0, 0}, {3, 3, 3}}))) ==
+    CHECK(readCode(segm(1, segmentPayload({1, 2, 7}, {{0, 0, -1}, {12345, 0, 0}, {3, 3, 3}}))) ==
           StatusCode::Ok);
     MrmFile out;
-    Status s = readBytes(segm(1, segmentPayload(0, {1, 3, 7}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}})), out);
+    Status s = readBytes(segm(1, segmentPayload({1, 3, 7}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}})), out);
     CHECK(s.code == StatusCode::Invalid); // edge 3 is also in segment 1
     CHECK(s.message.find("two segments") != std::string::npos);
-    CHECK(readCode(segm(4, segmentPayload(1, {10, 20}, {{1, 0, 0}, {0, 1, 0}}))) == StatusCode::Invalid);
-    CHECK(readCode(segm(1, segmentPayload(0, {1, 2, 12}, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}}))) ==
-          StatusCode::Invalid); // 12 = E_0
-    CHECK(readCode(segm(4, segmentPayload(1, {5, 48}, {{1, 0, 0}, {0, 1, 0}}))) == StatusCode::Invalid);
-    CHECK(readCode(segm(1, segmentPayload(1, {1, 2, 7}, {{0, 0, -1}, {1, 0, 0}, {3, 3, 3}}))) ==
-          StatusCode::Invalid); // level differs from the table
-    CHECK(readCode(segm(1, segmentPayload(0, {1, 2}, {{0, 0, -1}, {1, 0, 0}}))) == StatusCode::Invalid);
-    CHECK(readCode(segm(3, {1, 0, 0, 0, 0, 0x28})) == StatusCode::Invalid); // count 0 with data
-    CHECK(readCode(segm(3, {1, 0, 0, 0})) == StatusCode::Invalid);          // shorter than 5
-    // Content that is not what the count says: one value short, and a trailing byte.
-    const std::vector<std::uint8_t> fifth = splitChunks(writeOrFail(octahedronFile()))[8].payload;
-    const auto content = zstdContent(std::vector<std::uint8_t>(fifth.begin() + 5, fifth.end()));
-    REQUIRE(content.size() > 1);
-    auto rebuilt = [&](std::vector<std::uint8_t> c) {
-        std::vector<std::uint8_t> p = {1, 2, 0, 0, 0};
-        auto frame = zstdFrame(c);
-        p.insert(p.end(), frame.begin(), frame.end());
-        return p;
-    };
-    CHECK(readCode(segm(4, rebuilt(content))) == StatusCode::Ok);
-    auto longer = content;
-    longer.push_back(0);
-    CHECK(readCode(segm(4, rebuilt(longer))) == StatusCode::Invalid);
-    const std::vector<std::uint8_t> shorter(content.begin(), content.end() - 1);
-    CHECK(readCode(segm(4, rebuilt(shorter))) == StatusCode::Invalid);
+    CHECK(readCode(segm(4, segmentPayload({10, 20}, {{1, 0, 0}, {0, 1, 0}}))) == StatusCode::Invalid);
+    s = readBytes(segm(1, segmentPayload({1, 2, 12}, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}})), out);
+    CHECK(s.code == StatusCode::Invalid); // 12 = E_0
+    CHECK(s.message.find("E_j") != std::string::npos);
+    CHECK(readCode(segm(4, segmentPayload({5, 48}, {{1, 0, 0}, {0, 1, 0}}))) == StatusCode::Invalid); // E_1
+    CHECK(readCode(segm(3, {0x28})) == StatusCode::Invalid); // count 0 with data
+    CHECK(readCode(segm(1, {0xFF, 0xFF, 0xFF, 0xFF, 0, 0})) == StatusCode::Invalid);
+    // A string of many large coefficients read as the table's three: bytes follow the third.
+    std::vector<std::uint32_t> manyEdges;
+    std::vector<QuantizedVec> manyValues;
+    for (std::uint32_t e = 0; e < 40; ++e)
+        manyEdges.push_back(e), manyValues.push_back({1 << 20, -(1 << 19), 77777});
+    s = readBytes(segm(1, segmentPayload(manyEdges, manyValues)), out);
+    CHECK(s.code == StatusCode::Invalid);
+    CHECK_MESSAGE(s.message.find("follow") != std::string::npos, s.message);
+    // The three coefficients of segment 2 read as 12 (the table edited to match): cut short.
+    auto chunks = splitChunks(writeOrFail(octahedronFile()));
+    std::vector<CheckpointRecord> records;
+    REQUIRE(parseCheckpointTable(chunks[3].payload, records));
+    records[5].count = 12;
+    chunks[3].payload = checkpointTable(records);
+    chunks[8].payload =
+        segmentPayload({5, 20}, {{1 << 20, -(1 << 20), 1 << 20}, {-(1 << 20), 1 << 20, 99999}});
+    s = readBytes(joinChunks(chunks), out);
+    CHECK(s.code == StatusCode::Invalid);
+    CHECK_MESSAGE(s.message.find("cut short") != std::string::npos, s.message);
+}
+
+TEST_CASE("mrmCoefficientCodeRoundTripsExtremesAndGapsOfEverySize") {
+    Segment seg;
+    std::mt19937 rng(7);
+    std::uint32_t edge = 0;
+    for (int i = 0; i < 500; ++i) {
+        edge += 1 + (i % 50 == 0 ? (1u << (i % 31)) : rng() % 5);
+        seg.edges.push_back(edge);
+        const std::int32_t pick[] = {0, 1, -1, INT32_MIN, INT32_MAX, std::int32_t(rng()), -3, 100};
+        seg.values.push_back({pick[rng() % 8], pick[rng() % 8], pick[rng() % 8]});
+    }
+    std::vector<std::uint8_t> code;
+    encodeSegment(seg, code);
+    Segment back;
+    const Status s = decodeSegment(code.data(), code.size(), 500, std::uint64_t(edge) + 1, back);
+    REQUIRE_MESSAGE(s.ok(), s.message);
+    CHECK(back.edges == seg.edges);
+    CHECK(back.values == seg.values);
+    CHECK(decodeSegment(code.data(), code.size(), 500, edge, back).code ==
+          StatusCode::Invalid); // last edge = E
+    Segment empty;
+    encodeSegment(empty, code);
+    CHECK(code.empty());
+    CHECK(decodeSegment(code.data(), 0, 0, 10, back).ok());
 }
 
 TEST_CASE("readMrmRefusesASegmentOfALevelBeyondTheFaceLimitOnlyWhenReached") {
@@ -598,7 +691,7 @@ TEST_CASE("readMrmRefusesASegmentOfALevelBeyondTheFaceLimitOnlyWhenReached") {
 TEST_CASE("readMrmReportsChecksumMismatchWithChunkTypeAndOffset") {
     auto bytes = writeOrFail(octahedronFile());
     const auto ends = chunkEnds(bytes);
-    bytes[ends[2] + 8] ^= 0x01; // first payload byte of CKPT
+    bytes[ends[2] + 5] ^= 0x01; // first payload byte of CKPT (type and a one-byte length before it)
     MrmFile out;
     Status s = readBytes(bytes, out);
     CHECK(s.code == StatusCode::ChecksumMismatch);

@@ -1,4 +1,4 @@
-// The binary range coder of spec/FORMAT-v2.md §R (format/RangeEncoder.h, RangeDecoder.h):
+// The binary range coder of spec/FORMAT.md §14 (format/RangeEncoder.h, RangeDecoder.h):
 // exact round trips, a code length measured against the models' own probabilities, the
 // flush's dropped zeros, and the decoder's behaviour on bytes no encoder wrote.
 #include "format/AdaptiveBit.h"
@@ -200,7 +200,7 @@ TEST_CASE("adaptiveBitKeepsBothIntervalsNonEmpty") {
 }
 
 TEST_CASE("rangeCoderMatchesTheSpecsTestVector") {
-    // spec/FORMAT-v2.md §R.4, vector 1: 40 adaptive bits of one context, bit i = 1 iff
+    // spec/FORMAT.md §17.1, vector 1: 40 adaptive bits of one context, bit i = 1 iff
     // i mod 3 = 0, then the bypass byte A5 most significant bit first.
     const std::vector<std::uint8_t> expected = {0x89, 0x48, 0x36, 0x5E, 0xAD, 0xD4};
     RangeEncoder encoder;

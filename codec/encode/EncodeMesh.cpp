@@ -63,9 +63,7 @@ EncodeResult encodeMesh(const TriangleMesh& cleaned, const EncodeOptions& option
 
     stage("writing the stream");
     t = Clock::now();
-    format::WriteOptions write;
-    write.zstdLevel = options.zstdLevel;
-    if (format::Status s = format::writeMrm(r.file, r.bytes, write); !s.ok())
+    if (format::Status s = format::writeMrm(r.file, r.bytes); !s.ok())
         throwMeshError("cannot write the .mrm stream: " + s.message);
     r.seconds["entropy_coding"] = seconds(t);
     r.seconds["total"] = seconds(start);

@@ -18,8 +18,7 @@ struct EncodeOptions {
     RemeshOptions remesh;               // epsilon1 (absolute) must be set
     LinfCompressionOptions compression; // epsilon2 (absolute) must be set
     ProgressiveOptions progressive;     // wavelet family, segments
-    int zstdLevel = 19;
-    std::string name; // stored in the ancillary `name` chunk
+    std::string name;                   // stored in the ancillary `name` chunk
 };
 
 struct EncodeResult {

@@ -1,5 +1,6 @@
 // The C++ encoder API as a consumer sees it: this executable includes only the public headers
 // (<mrmesh/encoder.h>, <mrmesh_decoder.h>) and links mrmesh::encoder, nothing internal.
+#include "format/ByteIO.h"
 #include <doctest/doctest.h>
 
 #include <mrmesh/encoder.h>
@@ -107,8 +108,10 @@ TEST_CASE("encoderApiWritesTheClisBytesAndStats") {
     CHECK(s.baseVertices == d.file.base_vertices);
     CHECK(s.level == int(d.file.levels));
     CHECK(s.coefficients == d.file.coefficients);
-    CHECK(s.eps1 == d.file.eps1);
-    CHECK(s.eps2 == d.file.eps2);
+    // The stats keep the exact ε1 and the requested ε2; the file stores both rounded up to
+    // binary32 (FORMAT.md §4).
+    CHECK(d.file.eps1 == double(mrmesh::format::roundUpToFloat(s.eps1)));
+    CHECK(d.file.eps2 == double(mrmesh::format::roundUpToFloat(s.eps2)));
     REQUIRE(s.checkpoints.size() == d.checkpoints.size());
     for (std::size_t k = 0; k < s.checkpoints.size(); ++k) {
         CHECK(s.checkpoints[k].bytes == d.checkpoints[k].end_offset);

@@ -1,11 +1,12 @@
 #include "support/MrmFixtures.h"
 
+#include "format/BaseComplexCoding.h"
 #include "format/ByteIO.h"
+#include "format/CoefficientCoding.h"
 #include "format/Crc32.h"
 #include "format/MrmWriter.h"
 
 #include <doctest/doctest.h>
-#include <zstd.h>
 
 #include <bit>
 #include <cmath>
@@ -32,6 +33,7 @@ MrmFile octahedronBase(int levels) {
     for (int j = 0; j < levels; ++j) h.levelStep.push_back(0.01 / double(1 << j));
     f.base.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
     f.base.positions = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+    renumberToCodedOrder(f);
     Checkpoint c0;
     c0.faces = 8;
     c0.vertices = 6;
@@ -43,6 +45,19 @@ MrmFile octahedronBase(int levels) {
 }
 
 } // namespace
+
+void renumberToCodedOrder(MrmFile& f) {
+    REQUIRE(f.segments.empty());
+    std::vector<std::uint8_t> code;
+    BaseComplexOrder order;
+    const Status s = encodeBaseComplex(f.base, code, order);
+    REQUIRE_MESSAGE(s.ok(), s.message);
+    BaseComplexChunk coded;
+    const Status d = decodeBaseComplex(code.data(), code.size(), std::uint32_t(f.base.positions.size()),
+                                       std::uint32_t(f.base.faces.size()), coded);
+    REQUIRE_MESSAGE(d.ok(), d.message);
+    f.base = std::move(coded);
+}
 
 MrmFile octahedronFile() {
     MrmFile f = octahedronBase(2);
@@ -89,42 +104,81 @@ std::vector<RawChunk> splitChunks(const std::vector<std::uint8_t>& file) {
     REQUIRE(file.size() >= kPreambleSize);
     std::size_t pos = kPreambleSize;
     while (pos < file.size()) {
-        REQUIRE(file.size() - pos >= kChunkOverhead);
+        REQUIRE(file.size() - pos >= kMinChunkSize);
         RawChunk c;
         std::memcpy(c.type.data(), &file[pos], 4);
-        const std::uint32_t length = loadU32(&file[pos + 4]);
-        REQUIRE(file.size() - pos - kChunkOverhead >= length);
-        c.payload.assign(file.begin() + std::ptrdiff_t(pos + 8),
-                         file.begin() + std::ptrdiff_t(pos + 8 + length));
+        ByteReader r(&file[pos + 4], file.size() - pos - 4);
+        std::uint32_t length;
+        REQUIRE(r.varint(length));
+        const std::size_t start = pos + 4 + r.position();
+        REQUIRE(file.size() - start >= std::size_t(length) + 4);
+        c.payload.assign(file.begin() + std::ptrdiff_t(start), file.begin() + std::ptrdiff_t(start + length));
         chunks.push_back(std::move(c));
-        pos += kChunkOverhead + length;
+        pos = start + length + 4;
     }
     return chunks;
+}
+
+bool parseCheckpointTable(const std::vector<std::uint8_t>& payload, std::vector<CheckpointRecord>& out) {
+    out.clear();
+    ByteReader r(payload.data(), payload.size());
+    CheckpointRecord first;
+    if (!r.f32(first.errorBound)) return false;
+    out.push_back(first);
+    while (!r.atEnd()) {
+        CheckpointRecord c;
+        if (!r.varint(c.levelIncrease) || !r.varint(c.count) || !r.varint(c.segmentBytes) ||
+            !r.varint64(c.facesIncrease) || !r.varint64(c.verticesIncrease) || !r.f32(c.errorBound))
+            return false;
+        out.push_back(c);
+    }
+    return true;
+}
+
+std::vector<std::uint8_t> checkpointTable(const std::vector<CheckpointRecord>& records) {
+    std::vector<std::uint8_t> out;
+    ByteWriter w(out);
+    for (std::size_t k = 0; k < records.size(); ++k) {
+        const CheckpointRecord& c = records[k];
+        if (k > 0) {
+            w.varint(c.levelIncrease), w.varint(c.count), w.varint(c.segmentBytes);
+            w.varint64(c.facesIncrease), w.varint64(c.verticesIncrease);
+        }
+        w.f32(c.errorBound);
+    }
+    return out;
 }
 
 std::vector<std::uint8_t> joinChunks(const std::vector<RawChunk>& chunksIn, bool fixOffsets,
                                      std::uint32_t version) {
     std::vector<RawChunk> chunks = chunksIn;
-    if (fixOffsets) {
-        std::vector<std::uint64_t> ends; // end of CKPT, then of each SEGM
-        std::uint64_t pos = kPreambleSize;
+    if (fixOffsets) { // segmentBytes k = the bytes from the end of segment k − 1 (or CKPT) to segment k's end
         std::size_t ckpt = chunks.size();
+        std::vector<std::uint64_t> sizes;
+        std::uint64_t sinceLast = 0;
         for (std::size_t i = 0; i < chunks.size(); ++i) {
-            pos += kChunkOverhead + chunks[i].payload.size();
-            if (chunks[i].type == kCkpt) ckpt = i, ends.push_back(pos);
-            if (chunks[i].type == kSegm && ckpt < i) ends.push_back(pos);
+            const std::uint64_t size = chunkSize(chunks[i].payload.size());
+            if (chunks[i].type == kCkpt && ckpt == chunks.size()) {
+                ckpt = i;
+                sinceLast = 0;
+                continue;
+            }
+            sinceLast += size;
+            if (chunks[i].type == kSegm && ckpt < i) sizes.push_back(sinceLast), sinceLast = 0;
         }
-        if (ckpt < chunks.size())
-            for (std::size_t k = 0;
-                 k < ends.size() && (k + 1) * kCheckpointSize <= chunks[ckpt].payload.size(); ++k)
-                putU64(chunks[ckpt].payload, k * kCheckpointSize, ends[k]);
+        std::vector<CheckpointRecord> records;
+        if (ckpt < chunks.size() && parseCheckpointTable(chunks[ckpt].payload, records)) {
+            for (std::size_t k = 1; k < records.size() && k <= sizes.size(); ++k)
+                records[k].segmentBytes = std::uint32_t(sizes[k - 1]);
+            chunks[ckpt].payload = checkpointTable(records);
+        }
     }
     std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end());
     ByteWriter w(out);
     w.u32(version);
     for (const RawChunk& c : chunks) {
         w.bytes(c.type.data(), 4);
-        w.u32(std::uint32_t(c.payload.size()));
+        w.varint(std::uint32_t(c.payload.size()));
         w.bytes(c.payload.data(), c.payload.size());
         w.u32(crc32(c.payload.data(), c.payload.size(), crc32(c.type.data(), 4)));
     }
@@ -134,7 +188,8 @@ std::vector<std::uint8_t> joinChunks(const std::vector<RawChunk>& chunksIn, bool
 std::vector<std::size_t> chunkEnds(const std::vector<std::uint8_t>& file) {
     std::vector<std::size_t> ends;
     std::size_t pos = kPreambleSize;
-    for (const RawChunk& c : splitChunks(file)) ends.push_back(pos += kChunkOverhead + c.payload.size());
+    for (const RawChunk& c : splitChunks(file))
+        ends.push_back(pos += std::size_t(chunkSize(c.payload.size())));
     return ends;
 }
 
@@ -145,38 +200,14 @@ std::size_t findChunk(const std::vector<RawChunk>& chunks, const ChunkType& type
     return 0;
 }
 
-std::vector<std::uint8_t> zstdFrame(const std::vector<std::uint8_t>& content, bool withContentSize) {
-    ZSTD_CCtx* cctx = ZSTD_createCCtx();
-    ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
-    ZSTD_CCtx_setParameter(cctx, ZSTD_c_contentSizeFlag, withContentSize ? 1 : 0);
-    std::vector<std::uint8_t> frame(ZSTD_compressBound(content.size()));
-    const std::size_t n = ZSTD_compress2(cctx, frame.data(), frame.size(), content.data(), content.size());
-    ZSTD_freeCCtx(cctx);
-    REQUIRE(!ZSTD_isError(n));
-    frame.resize(n);
-    return frame;
-}
-
-std::vector<std::uint8_t> zstdContent(const std::vector<std::uint8_t>& frame) {
-    const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
-    REQUIRE(size < (1ull << 30));
-    std::vector<std::uint8_t> content(size);
-    REQUIRE(ZSTD_decompress(content.data(), content.size(), frame.data(), frame.size()) == size);
-    return content;
-}
-
-std::vector<std::uint8_t> segmentPayload(std::uint8_t level, const std::vector<std::uint32_t>& edges,
+std::vector<std::uint8_t> segmentPayload(const std::vector<std::uint32_t>& edges,
                                          const std::vector<QuantizedVec>& values) {
-    std::vector<std::uint8_t> payload, content;
-    ByteWriter pw(payload), cw(content);
-    pw.u8(level);
-    pw.u32(std::uint32_t(edges.size()));
-    if (edges.empty()) return payload;
-    for (std::size_t i = 0; i < edges.size(); ++i) cw.varint(i == 0 ? edges[0] : edges[i] - edges[i - 1] - 1);
-    for (int axis = 0; axis < 3; ++axis)
-        for (const auto& v : values) cw.svarint(v[axis]);
-    const auto frame = zstdFrame(content);
-    pw.bytes(frame.data(), frame.size());
+    REQUIRE(edges.size() == values.size());
+    Segment s;
+    s.edges.assign(edges.begin(), edges.end());
+    s.values.assign(values.begin(), values.end());
+    std::vector<std::uint8_t> payload;
+    encodeSegment(s, payload);
     return payload;
 }
 
@@ -190,6 +221,9 @@ void putU64(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint64_t v) {
 }
 void putF64(std::vector<std::uint8_t>& bytes, std::size_t at, double v) {
     putU64(bytes, at, std::bit_cast<std::uint64_t>(v));
+}
+void putF32(std::vector<std::uint8_t>& bytes, std::size_t at, float v) {
+    putU32(bytes, at, std::bit_cast<std::uint32_t>(v));
 }
 std::uint64_t getU64(const std::vector<std::uint8_t>& bytes, std::size_t at) {
     std::uint64_t v = 0;
@@ -218,6 +252,7 @@ format::MrmFile fileWithBase(const TriangleMesh& mesh, int levels, format::Wavel
         for (int a = 0; a < 3; ++a) q[a] = std::int32_t(std::llround((x[a] - hd.origin[a]) / hd.baseStep));
         f.base.positions.push_back(q);
     }
+    renumberToCodedOrder(f);
     return f;
 }
 
