@@ -15,3 +15,7 @@ add_executable(mrmesh_bench_coefficient_coding coefficient_coding.cpp)
 target_link_libraries(mrmesh_bench_coefficient_coding PRIVATE mrmesh_decode)
 set_target_properties(mrmesh_bench_coefficient_coding PROPERTIES OUTPUT_NAME coefficient-coding
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+add_executable(mrmesh_bench_segment_contexts segment_contexts.cpp)
+target_link_libraries(mrmesh_bench_segment_contexts PRIVATE mrmesh_decode)
+set_target_properties(mrmesh_bench_segment_contexts PROPERTIES OUTPUT_NAME segment-contexts
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

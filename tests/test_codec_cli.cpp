@@ -5,6 +5,8 @@
 #include "support/TestFiles.h"
 
 #include <doctest/doctest.h>
+
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
@@ -132,8 +134,9 @@ TEST_CASE("decodeModesPickTheDocumentedCheckpoint") {
 
     // --tolerance: the first checkpoint meeting it.
     const double tol = cps[cps.size() / 2]["error_bound"];
-    CliResult t =
-        runCli({"decode", e.mrm.string(), out.string(), "--tolerance", std::to_string(tol * 1.0000001)});
+    char tolText[32]; // all digits: std::to_string's six decimals could round below the bound
+    std::snprintf(tolText, sizeof tolText, "%.17g", tol * 1.0000001);
+    CliResult t = runCli({"decode", e.mrm.string(), out.string(), "--tolerance", tolText});
     REQUIRE(t.exitCode == 0);
     std::size_t first = 0;
     while (cps[first]["error_bound"].get<double>() > tol * 1.0000001) ++first;

@@ -42,29 +42,48 @@ EncodeResult encodeMesh(const TriangleMesh& cleaned, const EncodeOptions& option
     WaveletDecomposition d = analyzeWavelets(h, wavelet, positions);
     r.seconds["analysis"] = seconds(t);
 
-    stage("L-infinity compression");
-    t = Clock::now();
+    // The quantization step is a rate-distortion choice: a coarser step leaves less of ε2 for
+    // dropping coefficients but costs fewer bits for every one kept. Every candidate meets the
+    // same bounds (each file's are measured on its own decode), so the smallest file is kept.
     const BoundingBox box = surfaceBoundingBox(cleaned);
     const std::array<double, 3> boxMin{box.min.x, box.min.y, box.min.z},
         boxMax{box.max.x, box.max.y, box.max.z};
-    r.compression = compressLinf(h, wavelet, positions, d, boxMin, options.compression);
-    r.seconds["compression"] = seconds(t);
-
-    stage("checkpoints");
-    t = Clock::now();
     StreamDescription description;
     description.boxMin = boxMin;
     description.boxMax = boxMax;
     description.epsilon1 = r.remesh.error.maxError;
     description.epsilon2 = options.compression.epsilon2;
     description.name = options.name;
-    r.file = buildProgressiveFile(h, positions, r.compression, description, options.progressive);
-    r.seconds["checkpoints"] = seconds(t);
+    if (options.quantizationShares.empty()) throwMeshError("no quantization share to try");
+    r.seconds["compression"] = r.seconds["checkpoints"] = r.seconds["entropy_coding"] = 0;
+    for (double share : options.quantizationShares) {
+        stage("L-infinity compression");
+        t = Clock::now();
+        LinfCompressionOptions compression = options.compression;
+        compression.quantizationShare = share;
+        LinfCompression candidate = compressLinf(h, wavelet, positions, d, boxMin, compression);
+        r.seconds["compression"] += seconds(t);
+        if (!r.bytes.empty() && candidate.step == r.compression.step) continue; // the same file again
 
-    stage("writing the stream");
-    t = Clock::now();
-    if (format::Status s = format::writeMrm(r.file, r.bytes); !s.ok())
-        throwMeshError("cannot write the .mrm stream: " + s.message);
+        stage("checkpoints");
+        t = Clock::now();
+        format::MrmFile file =
+            buildProgressiveFile(h, positions, candidate, description, options.progressive);
+        r.seconds["checkpoints"] += seconds(t);
+
+        stage("writing the stream");
+        t = Clock::now();
+        std::vector<std::uint8_t> bytes;
+        if (format::Status s = format::writeMrm(file, bytes); !s.ok())
+            throwMeshError("cannot write the .mrm stream: " + s.message);
+        r.seconds["entropy_coding"] += seconds(t);
+        if (r.bytes.empty() || bytes.size() < r.bytes.size()) {
+            r.compression = std::move(candidate);
+            r.file = std::move(file);
+            r.bytes = std::move(bytes);
+            r.quantizationShare = share;
+        }
+    }
     r.seconds["entropy_coding"] = seconds(t);
     r.seconds["total"] = seconds(start);
     return r;

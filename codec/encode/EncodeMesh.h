@@ -18,7 +18,10 @@ struct EncodeOptions {
     RemeshOptions remesh;               // epsilon1 (absolute) must be set
     LinfCompressionOptions compression; // epsilon2 (absolute) must be set
     ProgressiveOptions progressive;     // wavelet family, segments
-    std::string name;                   // stored in the ancillary `name` chunk
+    // compression.quantizationShare is replaced by each of these in turn, and the smallest
+    // file kept: all of them meet ε1 and ε2, and which step pays best depends on the mesh.
+    std::vector<double> quantizationShares = {0.125, 0.25, 0.5, 1.0};
+    std::string name; // stored in the ancillary `name` chunk
 };
 
 struct EncodeResult {
@@ -26,6 +29,7 @@ struct EncodeResult {
     LinfCompression compression;
     format::MrmFile file; // as written: checkpoint offsets filled in
     std::vector<std::uint8_t> bytes;
+    double quantizationShare = 0;          // the one of EncodeOptions::quantizationShares that was kept
     std::map<std::string, double> seconds; // per stage, plus "total"
 };
 
