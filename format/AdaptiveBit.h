@@ -12,6 +12,24 @@
 
 namespace mrmesh::format {
 
+namespace detail {
+// AdaptiveBit::shiftFor(n) for n < 31 (from 31 on it is the maximum, 6): a table spares its
+// loop on every coded bit. Built from the same rule, so the two cannot differ.
+constexpr int adaptationShift(unsigned n) {
+    int shift = 1;
+    for (unsigned m = n + 1; m > 1 && shift < 6; m >>= 1) ++shift;
+    return shift;
+}
+inline constexpr int kShiftTableSize = 31;
+struct ShiftTable {
+    std::uint8_t shift[kShiftTableSize] = {};
+    constexpr ShiftTable() {
+        for (int n = 0; n < kShiftTableSize; ++n) shift[n] = std::uint8_t(adaptationShift(unsigned(n)));
+    }
+};
+inline constexpr ShiftTable kShifts{};
+} // namespace detail
+
 struct AdaptiveBit {
     static constexpr int kProbabilityBits = 16;
     static constexpr int kMaxShift = 6;
@@ -22,7 +40,7 @@ struct AdaptiveBit {
     // Stays within [63, 65473] for any bit sequence (the shift is ≥ 1 and each step moves at
     // most half the distance to 0 or 2^16), so neither coding interval is ever empty.
     void update(int bit) {
-        const int shift = shiftFor(seen);
+        const int shift = seen < detail::kShiftTableSize ? detail::kShifts.shift[seen] : kMaxShift;
         if (bit)
             zeroProbability = std::uint16_t(zeroProbability - (zeroProbability >> shift));
         else
@@ -31,11 +49,8 @@ struct AdaptiveBit {
         if (seen < 255) ++seen;
     }
 
-    static constexpr int shiftFor(std::uint8_t n) {
-        int shift = 1;
-        for (unsigned m = unsigned(n) + 1; m > 1 && shift < kMaxShift; m >>= 1) ++shift;
-        return shift;
-    }
+    static constexpr int shiftFor(std::uint8_t n) { return detail::adaptationShift(n); }
+    static_assert(detail::adaptationShift(30) == kMaxShift - 1 && detail::adaptationShift(31) == kMaxShift);
 };
 
 } // namespace mrmesh::format

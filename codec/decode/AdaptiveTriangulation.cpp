@@ -16,8 +16,11 @@ namespace {
 
 using Flags = format::Vector<std::uint8_t>;
 
-// The view of SubdivisionHierarchy.
+// The view of SubdivisionHierarchy. The encoder computes its checkpoints' face counts through
+// it with the dense split flags, the decoder through LeanLevels with the sparse ones, so every
+// decode of a file checks the two against each other (Decoder.cpp compares with CKPT).
 struct FullLevels {
+    static constexpr bool kSparseSplitFlags = false;
     const SubdivisionHierarchy& h;
     std::uint32_t faceCount(int j) const { return std::uint32_t(h.levels[j].faces.size()); }
     std::uint32_t edgeCount(int j) const { return h.levels[j].edgeCount(); }
@@ -30,6 +33,7 @@ struct FullLevels {
 
 // The view of LeanHierarchy.
 struct LeanLevels {
+    static constexpr bool kSparseSplitFlags = true;
     const LeanHierarchy& h;
     std::uint32_t faceCount(int j) const { return h.levels[j].faceCount(); }
     std::uint32_t edgeCount(int j) const { return std::uint32_t(h.levels[j].edges.size()); }
@@ -161,8 +165,142 @@ template <class Levels> struct Builder {
         }
     }
 
+    // The same flags without visiting every face (the decoder's path, LeanLevels): a face is
+    // split iff a face of its subtree meets rule (a) or (b) at its own level, so the faces
+    // meeting them are found from the non-zero coefficients (the faces beside their edges; with
+    // lifting, the faces having an endpoint as a corner or a side's new vertex, level by level
+    // below that endpoint's D) and their ancestors t >> 2, t >> 4, ... are marked. The work is
+    // about the coefficients times J; the only passes over whole levels are the byte scans of
+    // the flags and the clearing of the arrays.
+    struct Incidence { // faces of K⁰ beside each base edge and around each base vertex
+        format::Vector<std::array<std::uint32_t, 2>> edgeFaces;
+        format::Vector<std::uint32_t> vertexStart, vertexFaces;
+    };
+
+    Incidence baseIncidence() const {
+        Incidence in;
+        const std::uint32_t F = h.faceCount(0), V = h.vertexCount(0);
+        in.edgeFaces.assign(h.edgeCount(0), {kNone, kNone});
+        in.vertexStart.assign(V + 1, 0);
+        for (std::uint32_t t = 0; t < F; ++t)
+            for (int k = 0; k < 3; ++k) {
+                auto& slot = in.edgeFaces[h.side(0, t, k) >> 1];
+                (slot[0] == kNone ? slot[0] : slot[1]) = t;
+                ++in.vertexStart[h.corner(0, t, k) + 1];
+            }
+        for (std::uint32_t v = 0; v < V; ++v) in.vertexStart[v + 1] += in.vertexStart[v];
+        in.vertexFaces.resize(in.vertexStart[V]);
+        format::Vector<std::uint32_t> fill(in.vertexStart.begin(), in.vertexStart.end() - 1);
+        for (std::uint32_t t = 0; t < F; ++t)
+            for (int k = 0; k < 3; ++k) in.vertexFaces[fill[h.corner(0, t, k)]++] = t;
+        return in;
+    }
+
+    static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+    // The one or two faces of K^j having edge e as a side, by the §9 table: a half of edge p of
+    // K^{j-1} lies in the corner child at the corner it touches of each face beside p; inner
+    // edge k of face t lies in the middle child and in corner child k + 1.
+    void facesOfEdge(const Incidence& in, int j, std::uint32_t e, std::uint32_t out[2]) const {
+        if (j == 0) {
+            out[0] = in.edgeFaces[e][0], out[1] = in.edgeFaces[e][1];
+            return;
+        }
+        const std::uint32_t E = h.edgeCount(j - 1);
+        if (e >= 2 * E) {
+            const std::uint32_t t = (e - 2 * E) / 3, k = (e - 2 * E) % 3;
+            out[0] = 4 * t + 3, out[1] = 4 * t + (k + 1) % 3;
+            return;
+        }
+        std::uint32_t parents[2];
+        facesOfEdge(in, j - 1, e >> 1, parents);
+        for (int i = 0; i < 2; ++i) {
+            out[i] = kNone;
+            const std::uint32_t t = parents[i];
+            if (t == kNone) continue;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t s = h.side(j - 1, t, k);
+                if ((s >> 1) != (e >> 1)) continue;
+                // The near half (touching corner k) is 2p when the side agrees with p, 2p+1 otherwise.
+                const bool near = ((s & 1u) != 0) == ((e & 1u) != 0);
+                out[i] = 4 * t + (near ? std::uint32_t(k) : std::uint32_t(k + 1) % 3);
+                break;
+            }
+        }
+    }
+
+    void markWithAncestors(int j, std::uint32_t t) {
+        for (; j >= 0 && !split[j][t]; --j, t >>= 2) split[j][t] = 1;
+    }
+
+    void computeSplitFlagsSparse(bool lifted, const format::Vector<Flags>& nonzero) {
+        split.resize(depth);
+        for (int j = 0; j < depth; ++j) split[j].assign(h.faceCount(j), 0);
+        const Incidence in = baseIncidence();
+        format::Vector<std::int8_t> highest;
+        format::Vector<std::uint32_t> touched; // the endpoints of non-zero coefficients
+        if (lifted) highest.assign(h.vertexCount(depth), -1);
+        std::uint32_t faces[2];
+        for (int j = 0; j < depth; ++j) {
+            const std::uint32_t n = std::min<std::uint32_t>(std::uint32_t(nonzero[j].size()), h.edgeCount(j));
+            const std::uint8_t* flags = nonzero[j].data();
+            for (std::uint32_t e = 0; e < n; ++e) {
+                if (!flags[e]) continue;
+                facesOfEdge(in, j, e, faces); // (a)
+                for (std::uint32_t t : faces)
+                    if (t != kNone) markWithAncestors(j, t);
+                if (lifted)
+                    for (std::uint32_t v : h.edge(j, e)) {
+                        if (highest[v] < 0) touched.push_back(v);
+                        highest[v] = std::int8_t(j);
+                    }
+            }
+        }
+        if (!lifted) return;
+        // (b): every face of K^j, j < D(v), with v as a corner or as its side's new vertex.
+        format::Vector<std::uint32_t> fan, next;
+        for (std::uint32_t v : touched) {
+            const int d = highest[v];
+            if (d <= 0) continue; // D(v) = 0 splits nothing coarser than K⁰'s own faces by (b)
+            int born = 0;         // the level where v first is a vertex
+            while (v >= h.vertexCount(born)) ++born;
+            fan.clear();
+            if (born == 0) {
+                fan.assign(in.vertexFaces.begin() + in.vertexStart[v],
+                           in.vertexFaces.begin() + in.vertexStart[v + 1]);
+            } else {
+                // v is the new vertex of edge p of K^{born-1}: the faces beside p have it on a side
+                // (rule (b) at level born - 1), and their children touching it are its fan.
+                const std::uint32_t p = v - h.vertexCount(born - 1);
+                facesOfEdge(in, born - 1, p, faces);
+                for (std::uint32_t t : faces) {
+                    if (t == kNone) continue;
+                    if (born - 1 < d) markWithAncestors(born - 1, t);
+                    for (int k = 0; k < 3; ++k)
+                        if ((h.side(born - 1, t, k) >> 1) == p) {
+                            fan.push_back(4 * t + std::uint32_t(k));
+                            fan.push_back(4 * t + std::uint32_t(k + 1) % 3);
+                            fan.push_back(4 * t + 3);
+                        }
+                }
+            }
+            for (int j = born; j < d; ++j) {
+                for (std::uint32_t t : fan) markWithAncestors(j, t);
+                if (j + 1 >= d) break;
+                next.clear();
+                for (std::uint32_t t : fan)
+                    for (int k = 0; k < 3; ++k)
+                        if (h.corner(j, t, k) == v) next.push_back(4 * t + std::uint32_t(k));
+                fan.swap(next);
+            }
+        }
+    }
+
     void run(bool lifted, const format::Vector<Flags>& nonzero) {
-        computeSplitFlags(lifted, nonzero);
+        if constexpr (Levels::kSparseSplitFlags)
+            computeSplitFlagsSparse(lifted, nonzero);
+        else
+            computeSplitFlags(lifted, nonzero);
         // Top-down through the split faces only: sparse coefficients visit few faces here.
         // First every level's faces with a split parent (increasing, as children 4t + c of an
         // increasing list are), marking the sides of the split ones; then the leaves, level
