@@ -161,38 +161,6 @@ StatusCode readCode(const std::vector<std::uint8_t>& bytes) {
     return s.code;
 }
 
-// Where a chunk's fields lie, from the stream's own framing (the length is a varint of 1 to 5
-// bytes, so nothing after the first chunk has a fixed offset).
-struct ChunkSpan {
-    ChunkType type{};
-    std::size_t start = 0, lengthBytes = 0, payloadSize = 0;
-    std::size_t payloadStart() const { return start + 4 + lengthBytes; }
-    std::size_t end() const { return payloadStart() + payloadSize + 4; }
-};
-
-std::vector<ChunkSpan> framing(const std::vector<std::uint8_t>& bytes) {
-    std::vector<ChunkSpan> spans;
-    std::size_t pos = kPreambleSize;
-    while (pos < bytes.size()) {
-        REQUIRE(bytes.size() - pos >= kMinChunkSize);
-        ChunkSpan s;
-        std::memcpy(s.type.data(), &bytes[pos], 4);
-        s.start = pos;
-        ByteReader r(&bytes[pos + 4], std::min<std::size_t>(5, bytes.size() - pos - 4));
-        std::uint32_t length;
-        REQUIRE(r.varint(length));
-        s.lengthBytes = r.position();
-        s.payloadSize = length;
-        REQUIRE(s.end() <= bytes.size());
-        spans.push_back(s);
-        pos = s.end();
-    }
-    const auto ends = chunkEnds(bytes); // the fixtures' reading of the same framing
-    REQUIRE(ends.size() == spans.size());
-    for (std::size_t i = 0; i < spans.size(); ++i) REQUIRE(ends[i] == spans[i].end());
-    return spans;
-}
-
 std::size_t indexOf(const std::vector<ChunkSpan>& spans, const ChunkType& type) {
     for (std::size_t i = 0; i < spans.size(); ++i)
         if (spans[i].type == type) return i;

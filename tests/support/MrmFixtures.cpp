@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -191,6 +192,30 @@ std::vector<std::size_t> chunkEnds(const std::vector<std::uint8_t>& file) {
     for (const RawChunk& c : splitChunks(file))
         ends.push_back(pos += std::size_t(chunkSize(c.payload.size())));
     return ends;
+}
+
+std::vector<ChunkSpan> framing(const std::vector<std::uint8_t>& bytes) {
+    std::vector<ChunkSpan> spans;
+    std::size_t pos = kPreambleSize;
+    while (pos < bytes.size()) {
+        REQUIRE(bytes.size() - pos >= kMinChunkSize);
+        ChunkSpan s;
+        std::memcpy(s.type.data(), &bytes[pos], 4);
+        s.start = pos;
+        ByteReader r(&bytes[pos + 4], std::min<std::size_t>(5, bytes.size() - pos - 4));
+        std::uint32_t length;
+        REQUIRE(r.varint(length));
+        s.lengthBytes = r.position();
+        s.payloadSize = length;
+        REQUIRE(s.end() <= bytes.size());
+        spans.push_back(s);
+        pos = s.end();
+    }
+    REQUIRE(pos == bytes.size());       // nothing after MEND: every byte belongs to the preamble or a chunk
+    const auto ends = chunkEnds(bytes); // splitChunks' reading of the same framing
+    REQUIRE(ends.size() == spans.size());
+    for (std::size_t i = 0; i < spans.size(); ++i) REQUIRE(ends[i] == spans[i].end());
+    return spans;
 }
 
 std::size_t findChunk(const std::vector<RawChunk>& chunks, const ChunkType& type, std::size_t nth) {

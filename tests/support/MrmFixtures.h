@@ -53,6 +53,17 @@ std::vector<std::uint8_t> checkpointTable(const std::vector<CheckpointRecord>& r
 std::vector<std::uint8_t> joinChunks(const std::vector<RawChunk>& chunks, bool fixOffsets = true,
                                      std::uint32_t version = format::kFormatVersion);
 
+// Where a chunk's fields lie, from the stream's own framing (the length is a varint of 1 to 5
+// bytes, so nothing after the first chunk has a fixed offset).
+struct ChunkSpan {
+    format::ChunkType type{};
+    std::size_t start = 0, lengthBytes = 0, payloadSize = 0;
+    std::size_t payloadStart() const { return start + 4 + lengthBytes; }
+    std::size_t end() const { return payloadStart() + payloadSize + 4; }
+};
+// Every chunk of a whole stream (the test fails on a framing error or bytes after the last).
+std::vector<ChunkSpan> framing(const std::vector<std::uint8_t>& bytes);
+
 // Offset just past each chunk of a stream (chunk i ends at ends[i]).
 std::vector<std::size_t> chunkEnds(const std::vector<std::uint8_t>& file);
 
