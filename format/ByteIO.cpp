@@ -30,11 +30,7 @@ void ByteWriter::bytes(const std::uint8_t* data, std::size_t size) {
     if (size != 0) out_.insert(out_.end(), data, data + size);
 }
 void ByteWriter::varint(std::uint32_t v) {
-    while (v >= 0x80u) {
-        out_.push_back(std::uint8_t(v | 0x80u));
-        v >>= 7;
-    }
-    out_.push_back(std::uint8_t(v));
+    varint64(v);
 }
 void ByteWriter::svarint(std::int32_t v) {
     varint(zigzagEncode(v));
@@ -82,14 +78,17 @@ bool ByteReader::f32(float& v) {
     return true;
 }
 
-bool ByteReader::varint64(std::uint64_t& v) {
-    std::uint64_t value = 0;
-    for (std::size_t i = 0; i < 10; ++i) {
+// Spec §2's varints of up to `Bits` bits: at most ⌈Bits/7⌉ bytes, the last of which holds only
+// the bits that remain, minimal encoding. One reader for both widths, so their rules agree.
+template <int Bits, class T> bool ByteReader::varintOf(T& v, const char* tooLong, const char* tooLarge) {
+    constexpr std::size_t kBytes = (Bits + 6) / 7;
+    constexpr unsigned kLastByteMax = (1u << (Bits - 7 * (kBytes - 1))) - 1;
+    T value = 0;
+    for (std::size_t i = 0; i < kBytes; ++i) {
         if (pos_ + i >= size_) return fail("varint runs past the end");
         const std::uint8_t b = data_[pos_ + i];
-        if (i == 9 && b > 0x01u) // 9·7 = 63 bits so far: the tenth byte holds the last one
-            return fail(b & 0x80u ? "varint longer than 10 bytes" : "varint value of 2^64 or more");
-        value |= std::uint64_t(b & 0x7Fu) << (7 * i);
+        if (i + 1 == kBytes && b > kLastByteMax) return fail(b & 0x80u ? tooLong : tooLarge);
+        value |= T(b & 0x7Fu) << (7 * i);
         if (!(b & 0x80u)) {
             if (b == 0 && i > 0) return fail("non-minimal varint");
             v = value;
@@ -97,25 +96,14 @@ bool ByteReader::varint64(std::uint64_t& v) {
             return true;
         }
     }
-    return fail("varint longer than 10 bytes"); // unreachable: i == 9 returns above
+    return fail(tooLong); // unreachable: the last byte returns above
 }
 
 bool ByteReader::varint(std::uint32_t& v) {
-    std::uint32_t value = 0;
-    for (std::size_t i = 0; i < 5; ++i) {
-        if (pos_ + i >= size_) return fail("varint runs past the end");
-        const std::uint8_t b = data_[pos_ + i];
-        if (i == 4 && b > 0x0Fu) // 4·7 = 28 bits so far: the fifth byte holds 4 more, no continuation
-            return fail(b & 0x80u ? "varint longer than 5 bytes" : "varint value of 2^32 or more");
-        value |= std::uint32_t(b & 0x7Fu) << (7 * i);
-        if (!(b & 0x80u)) {
-            if (b == 0 && i > 0) return fail("non-minimal varint");
-            v = value;
-            pos_ += i + 1;
-            return true;
-        }
-    }
-    return fail("varint longer than 5 bytes"); // unreachable: i == 4 returns above
+    return varintOf<32>(v, "varint longer than 5 bytes", "varint value of 2^32 or more");
+}
+bool ByteReader::varint64(std::uint64_t& v) {
+    return varintOf<64>(v, "varint longer than 10 bytes", "varint value of 2^64 or more");
 }
 
 bool ByteReader::svarint(std::int32_t& v) {

@@ -60,6 +60,7 @@ class ByteReader {
         return false;
     }
     template <class T> bool fixed(T& v);
+    template <int Bits, class T> bool varintOf(T& v, const char* tooLong, const char* tooLarge);
 
     const std::uint8_t* data_;
     std::size_t size_;

@@ -20,7 +20,6 @@ inline constexpr ChunkType kName = {'n', 'a', 'm', 'e'};
 inline constexpr std::size_t kPreambleSize = 12; // signature + version
 // A chunk's type and CRC; its length is a varint of 1 to 5 bytes (§3).
 inline constexpr std::size_t kChunkTypeAndCrc = 8;
-inline constexpr std::size_t kMaxChunkHeader = 9;  // type + a 5-byte length
 inline constexpr std::size_t kMinChunkSize = 9;    // an empty payload: type, length 0, CRC
 inline constexpr std::size_t kMaxNameBytes = 1024; // `name`, §8
 // The smallest SEGM chunk (count 0, empty payload): an ancillary chunk before segment k must

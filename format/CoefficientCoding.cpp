@@ -55,8 +55,10 @@ void encodeSegment(const Segment& segment, std::vector<std::uint8_t>& out) {
     out = rc.finish();
 }
 
-Status decodeSegment(const std::uint8_t* data, std::size_t size, std::uint32_t count, std::uint64_t edgeCount,
-                     Segment& out) {
+namespace {
+
+Status decode(const std::uint8_t* data, std::size_t size, std::uint32_t count, std::uint64_t edgeCount,
+              Segment& out) {
     out.edges.clear();
     out.values.clear();
     if (count == 0) {
@@ -105,6 +107,14 @@ Status decodeSegment(const std::uint8_t* data, std::size_t size, std::uint32_t c
         return Status::failure(StatusCode::Invalid, rc.overrun() ? "the coefficient code is cut short"
                                                                  : "bytes follow the last coefficient");
     return Status::success();
+}
+
+} // namespace
+
+Status decodeSegment(const std::uint8_t* data, std::size_t size, std::uint32_t count, std::uint64_t edgeCount,
+                     Segment& out) {
+    return catchingExceptions("decoding a segment",
+                              [&] { return decode(data, size, count, edgeCount, out); });
 }
 
 } // namespace mrmesh::format

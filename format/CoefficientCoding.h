@@ -24,7 +24,8 @@ void encodeSegment(const Segment& segment, std::vector<std::uint8_t>& out);
 
 // Fills out.edges and out.values (out.level is left to the caller). Invalid names the rule
 // broken: an edge at or past edgeCount, an integer no encoder writes, a string that is cut
-// short or has bytes after the last coefficient.
+// short or has bytes after the last coefficient; LimitExceeded when memory runs out. Never
+// throws.
 Status decodeSegment(const std::uint8_t* data, std::size_t size, std::uint32_t count, std::uint64_t edgeCount,
                      Segment& out);
 

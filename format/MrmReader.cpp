@@ -389,9 +389,8 @@ Status Reader::parseSegm(const std::uint8_t* p, std::size_t n) {
     }
     Segment seg;
     seg.level = level;
-    if (Status s = catchingExceptions(
-            "decoding a segment", [&] { return decodeSegment(p, n, std::uint32_t(count), edgeCount, seg); });
-        !s.ok())
+    // The code keeps the status kind: an allocation refused inside is LimitExceeded, not Invalid.
+    if (Status s = decodeSegment(p, n, std::uint32_t(count), edgeCount, seg); !s.ok())
         return Status::failure(s.code, which + ": " + s.message + at());
     out_.segments.push_back(std::move(seg));
     return Status::success();

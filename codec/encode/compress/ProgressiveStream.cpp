@@ -3,7 +3,6 @@
 #include "codec/encode/compress/ProgressiveStream.h"
 
 #include "codec/decode/AdaptiveTriangulation.h"
-#include "mesh/UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,22 +15,6 @@ double binary32Margin(const std::array<double, 3>& boxMin, const std::array<doub
     return std::ldexp(m, -23);
 }
 
-namespace {
-
-std::uint32_t componentCount(const decode::SubdivisionHierarchy& h) {
-    const decode::HierarchyLevel& base = h.levels[0];
-    UnionFind sets(base.vertexCount);
-    for (const decode::Face& f : base.faces) {
-        sets.unite(f[0], f[1]);
-        sets.unite(f[1], f[2]);
-    }
-    std::uint32_t n = 0;
-    for (std::uint32_t v = 0; v < base.vertexCount; ++v) n += sets.find(v) == v;
-    return n;
-}
-
-} // namespace
-
 format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
                                      const std::vector<decode::Vec3d>& positions, const LinfCompression& c,
                                      const StreamDescription& description,
@@ -43,7 +26,6 @@ format::MrmFile buildProgressiveFile(const decode::SubdivisionHierarchy& h,
     head.levels = J;
     head.baseVertexCount = h.levels[0].vertexCount;
     head.baseFaceCount = std::uint32_t(h.levels[0].faces.size());
-    head.componentCount = componentCount(h);
     head.boxMin = description.boxMin;
     head.boxMax = description.boxMax;
     head.epsilon1 = description.epsilon1;
